@@ -51,7 +51,15 @@ add_library(catamaran_core STATIC
   src/model/yaml_reader.cpp
   src/model/vessel_config.cpp
   src/model/scenario.cpp
-  src/model/simulation.cpp)
+  src/model/simulation.cpp
+  src/model/harmonic_process.cpp
+  src/model/spectra.cpp
+  src/model/environment_params.cpp
+  src/model/environment_config.cpp
+  src/model/environment_fields.cpp
+  src/model/wave_field.cpp
+  src/model/hull_windage.cpp
+  src/model/environment.cpp)
 add_dependencies(catamaran_core check_core_free_of_ros)
 # errno is never read: let the compiler inline sqrt and friends (IEEE results unchanged).
 target_compile_options(catamaran_core PRIVATE -fno-math-errno)

@@ -77,13 +77,13 @@ rudders:                     # one at the stern of each hull, 0.30 m deep, chord
 # The wing: span 2.0 m, chord 0.6 m, foot 0.3 m above the 0.25 m deck, so the centre of effort
 # is 1.55 m above the waterline; it stands 0.2 m aft of the daggerboards so that the boat carries
 # a little weather helm. Its aspect ratio 3.3 counts 4 with the deck close under its foot.
-# parasitic_drag_area: the mast (2.5 m x 0.05 m, C_D 1.0: 0.125 m^2) and the hulls and deck
-# above water (about 0.08 m^2), which only drag; with it the boat cannot point higher than
-# about 30 deg to the true wind, as sailing boats cannot (the polar's no-go zone).
+# parasitic_drag_area: the mast (2.5 m x 0.05 m, C_D 1.0: 0.125 m^2), which only drags; the
+# hulls and deck above water are the `windage` section below. With both the boat cannot point
+# higher than about 30 deg to the true wind, as sailing boats cannot (the polar's no-go zone).
 sail:
   servo: {min_angle: -3.14159, max_angle: 3.14159, max_rate: 1.0, time_constant: 0.2}
   foil: {name: wing, area: 1.2, aspect_ratio: 4.0, oswald_efficiency: 0.85,
-         position: [-0.10, 0.0, -1.55], section: naca0015, parasitic_drag_area: 0.2}
+         position: [-0.10, 0.0, -1.55], section: naca0015, parasitic_drag_area: 0.125}
 
 # Surge resistance fit for sailing speeds (hull_resistance.h): ITTC-1957 friction on the wetted
 # surface of both hulls with the catamaran form factor (1 + beta k), plus wave making from the
@@ -96,3 +96,21 @@ resistance:
   form_factor: 0.48            # beta k, catamaran incl. viscous interference [-]
   kinematic_viscosity: 1.1892e-6  # sea water 15 C, ITTC 2011 [m^2/s]
   blend_speed: 0.1             # below this the force blends to a smooth odd cubic [m/s]
+
+# Wind on the hulls and deck above water (hull_windage.h): the two pontoons stand about 0.3 m
+# above the water (frontal 2 x 0.25 m x 0.3 m), the deck and its beams (1.08 m x 0.05 m) and
+# the electronics and battery boxes on it (about 0.05 m^2); lateral 2.0 m x 0.3 m (the lee
+# hull hidden) and the boxes. Coefficients: Blendermann (1994),
+# "speed boat", as tabulated in Fossen (2021) table 10.2 (MSS blendermann94.m).
+windage:
+  frontal_area: 0.25              # A_F [m^2], > 0
+  lateral_area: 0.70              # A_L [m^2], > 0
+  lateral_centroid_height: 0.18   # s_H above the waterline [m], > 0
+  lateral_centroid_x: 0.0         # s_L ahead of the CO [m], within +-L_oa/2
+  length_overall: 2.0             # L_oa [m]
+  transverse_drag: 0.90           # CD_t [-]
+  longitudinal_drag_bow: 0.55     # CD_l,AF(0): wind from ahead [-]
+  longitudinal_drag_stern: 0.60   # CD_l,AF(pi): wind from astern [-]
+  cross_force: 0.60               # delta [-], [0, 1]
+  roll_moment_factor: 1.1         # kappa [-]
+  include_still_air: true         # the ITTC resistance fit is water only

@@ -52,3 +52,23 @@ ballast:
   trim_setpoint: 280.0       # trim_moment only: steady moment [N m]
   trim_time_constant: 5.0    # trim_moment only: first-order time constant [s], > 0
   trim_initial: 0.0          # trim_moment only: value at t = 0 [N m]
+
+# Wind on the hull above water (hull_windage.h; not part of Fossen's Otter, which has no wind).
+# Areas estimated from the Otter's size (L 2.0 m, B 1.08 m, seed 000 §1): pontoons about
+# 0.3 m above the water and a 0.8 m x 0.25 m housing on the deck. Coefficients: Blendermann
+# (1994), "speed boat", as tabulated in Fossen (2021) table 10.2 (MSS blendermann94.m).
+# include_still_air false: X_u = -24.4 g / U_max is the Otter's whole resistance at top speed,
+# air drag included, so only what the wind adds is applied; in still air the boat is exactly
+# Fossen's.
+windage:
+  include_still_air: false        # see above
+  frontal_area: 0.30              # A_F [m^2], > 0
+  lateral_area: 0.80              # A_L [m^2], > 0
+  lateral_centroid_height: 0.22   # s_H above the waterline [m], > 0
+  lateral_centroid_x: 0.0         # s_L ahead of the CO [m], within +-L_oa/2
+  length_overall: 2.0             # L_oa [m]
+  transverse_drag: 0.90           # CD_t [-]
+  longitudinal_drag_bow: 0.55     # CD_l,AF(0): wind from ahead [-]
+  longitudinal_drag_stern: 0.60   # CD_l,AF(pi): wind from astern [-]
+  cross_force: 0.60               # delta [-], [0, 1]
+  roll_moment_factor: 1.1         # kappa [-]

@@ -18,6 +18,8 @@ core_gtest(test_integration unit/test_integration.cpp unit/test_support.cpp)
 core_gtest(test_config unit/test_config.cpp unit/test_support.cpp)
 core_gtest(test_simulate unit/test_simulate.cpp unit/test_support.cpp)
 core_gtest(test_hull_resistance unit/test_hull_resistance.cpp)
+core_gtest(test_environment_fields unit/test_environment_fields.cpp unit/test_support.cpp)
+core_gtest(test_environment_sim unit/test_environment_sim.cpp unit/test_support.cpp)
 add_dependencies(test_simulate simulate)
 
 # The core must stay free of ROS: the include check passes on the tree and fails on a core

@@ -6,4 +6,4 @@ duration: 120.0
 output_every: 10
 commands: {rudder_angle: 0.0, sail_angle: 1.2}
 environment:
-  wind: {speed: 5.0, direction_from_deg: 270}
+  wind: {speed: 5.0, direction_from_deg: 270, reference_height: 1.55}  # 5 m/s at the sail's centre

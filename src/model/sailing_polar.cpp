@@ -1,7 +1,10 @@
 #include "catamaran_sim/model/sailing_polar.h"
 
 #include <cmath>
+#include <memory>
 
+#include "catamaran_sim/model/environment_fields.h"
+#include "catamaran_sim/model/hull_windage.h"
 #include "catamaran_sim/model/integrator.h"
 
 namespace catamaran_sim {
@@ -21,6 +24,17 @@ PolarPoint steadySailing(const VesselModel& model, double tws, double twa, int s
   nu(0) = s.initial_speed;  // under way, so that the rudders steer from the start
   StateVector x = makeState(eta, nu, Vec2::Zero(), 0.0, Attitude::kEuler);
   x(kSail) = in.sail_cmd;
+  // Wind on the hull above water, at its centroid height under the default log profile
+  // through the sail's centre of effort (environment_fields.h).
+  const VesselParams& vp = model.params();
+  std::unique_ptr<HullWindage> windage;
+  Vec3 hull_wind = Vec3::Zero();
+  if (vp.has_windage) {
+    windage = std::make_unique<HullWindage>(vp.windage, vp.rig.rho_air);
+    WindParams w;
+    w.reference_height = vp.rig.has_sail ? -vp.rig.sail.position(2) : 10.0;
+    hull_wind = WindField(w).profileFactor(vp.windage.lateral_centroid_height) * in.wind_ned;
+  }
   double integral = 0.0;
   const long settle = std::lround(s.settle_time / s.step), total = settle + std::lround(s.average_time / s.step);
   double sum_u = 0, sum_v = 0, sum_phi = 0, sum_rud = 0, sum_e2 = 0, sum_vn = 0, sum_ve = 0;
@@ -28,6 +42,7 @@ PolarPoint steadySailing(const VesselModel& model, double tws, double twa, int s
     const double e = std::remainder(x(kAtt + 2) - psi_t, 2.0 * M_PI);
     if (std::abs(integral * s.ki) < 0.6) integral += e * s.step;  // anti-windup at the travel
     in.rudder_cmd = -(s.kp * e + s.kd * x(kNu + 5) + s.ki * integral);
+    if (windage) in.tau_external = windage->wrench(x.segment<6>(kNu), x(kAtt + 2), hull_wind);
     step(model, Integrator::kRk4, Attitude::kEuler, in, s.step, x);
     if (!x.allFinite()) return PolarPoint{tws, twa, side};
     if (k >= settle) {

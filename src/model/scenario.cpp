@@ -3,22 +3,13 @@
 #include <cmath>
 #include <fstream>
 
+#include "catamaran_sim/model/environment_config.h"
 #include "catamaran_sim/model/propellers.h"
 #include "catamaran_sim/model/vessel_config.h"
 #include "catamaran_sim/model/yaml_reader.h"
 
 namespace catamaran_sim {
 namespace model {
-
-Vec2 Scenario::currentNed() const {
-  const double beta = current_direction_to_deg * M_PI / 180.0;
-  return current_speed * Vec2(std::cos(beta), std::sin(beta));
-}
-
-Vec3 Scenario::windNed() const {
-  const double from = wind_direction_from_deg * M_PI / 180.0;
-  return -wind_speed * Vec3(std::cos(from), std::sin(from), 0.0);
-}
 
 namespace {
 
@@ -35,48 +26,6 @@ std::string resolveVessel(const std::string& name, const std::string& scenario_p
   const std::string beside = directoryOf(scenario_path) + "/" + name;
   if (fileExists(beside)) return beside;
   return config_dir + "/" + name;
-}
-
-/// A key of a part that does not exist yet: only `neutral` is accepted.
-void notModelledYet(Problems& p, const std::string& key, double value, double neutral,
-                    const std::string& part) {
-  if (value != neutral && !std::isnan(value))
-    p.add(key, formatNumber(value),
-          part + " is not modelled yet: only " + formatNumber(neutral) + " is accepted");
-}
-
-void readEnvironment(YamlReader env, Scenario* s, Problems& p) {
-  {
-    YamlReader c = env.child("current", false);
-    s->current_speed = c.number("speed", 0.0);
-    s->current_direction_to_deg = c.number("direction_to_deg", 0.0);
-    c.finish();
-    p.requireRange(c.prefix() + "speed", s->current_speed, 0.0, 10.0, "m/s");
-    p.requireRange(c.prefix() + "direction_to_deg", s->current_direction_to_deg, -360.0,
-                   360.0, "deg");
-  }
-  {
-    YamlReader w = env.child("wind", false);
-    s->wind_speed = w.number("speed", 0.0);
-    p.requireRange(w.prefix() + "speed", s->wind_speed, 0.0, 60.0, "m/s");
-    if (w.boolean("gusts", false)) p.add(w.prefix() + "gusts", "true", "gusts are not modelled yet: only false is accepted");
-    s->wind_direction_from_deg = w.number("direction_from_deg", 0.0);
-    p.requireRange(w.prefix() + "direction_from_deg", s->wind_direction_from_deg, -360.0, 360.0, "deg");
-    w.integer("seed", 1);
-    w.finish();
-  }
-  {
-    YamlReader w = env.child("waves", false);
-    notModelledYet(p, w.prefix() + "significant_height", w.number("significant_height", 0.0),
-                   0.0, "the sea state (waves)");
-    p.requireRange(w.prefix() + "peak_period", w.number("peak_period", 3.0), 0.0, 30.0, "s",
-                   true);
-    p.requireRange(w.prefix() + "direction_from_deg", w.number("direction_from_deg", 0.0),
-                   -360.0, 360.0, "deg");
-    w.integer("seed", 1);
-    w.finish();
-  }
-  env.finish();
 }
 
 }  // namespace
@@ -132,7 +81,7 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
   for (int i = 0; i < 6; ++i)
     p.requireFinite("external_wrench[" + std::to_string(i) + "]", s.external_wrench(i),
                     i < 3 ? "N" : "N m");
-  readEnvironment(top.child("environment", false), &s, p);
+  readEnvironment(top.child("environment", false), &s.environment, &p);
   top.finish();
 
   p.requireRange("step", s.step, 0.0, 1.0, "s", true);
@@ -158,10 +107,11 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
       if (!rig.has_sail && (s.sail_cmd != 0.0 || s.sail0 != 0.0))
         p.add("commands.sail_angle", formatNumber(s.sail_cmd),
               "the vessel " + s.vessel.name + " has no sail: only 0 is accepted");
-      if (!rig.has_sail && s.wind_speed != 0.0)  // wind on the hull comes with issue 5
-        p.add("environment.wind.speed", formatNumber(s.wind_speed),
+      if (!rig.has_sail && !s.vessel.has_windage && s.environment.wind.speed != 0.0)
+        p.add("environment.wind.speed", formatNumber(s.environment.wind.speed),
               "the vessel " + s.vessel.name +
-                  " has no sail and wind on the hull is not modelled yet: only 0 is accepted");
+                  " has neither a sail nor a `windage` section, so wind would not act on it: "
+                  "only 0 is accepted");
     }
   }
   if (p.empty() && warnings) {

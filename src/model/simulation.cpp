@@ -16,11 +16,8 @@ int Simulation::columnCount() const {
 }
 
 Simulation::Simulation(const VesselModel& model, const Scenario& scenario)
-    : model_(model), s_(scenario) {
+    : model_(model), s_(scenario), env_(scenario.environment, model) {
   inputs_.n_cmd = s_.n_cmd;
-  inputs_.tau_external = s_.external_wrench;
-  inputs_.current_ned = s_.currentNed();
-  inputs_.wind_ned = s_.windNed();
   inputs_.rudder_cmd = s_.rudder_cmd;
   inputs_.sail_cmd = s_.sail_cmd;
   const double trim = s_.vessel.ballast.model == BallastModel::kTrimMoment
@@ -50,12 +47,21 @@ Row Simulation::row(long k) const {
   return r;
 }
 
+void Simulation::sampleEnvironment(double t) {
+  const double psi = eulerAngles(x_, s_.attitude)(2);
+  const EnvironmentSample e = env_.sample(t, x_(kPos), x_(kPos + 1), psi, x_.segment<6>(kNu));
+  inputs_.current_ned = e.current_ned;
+  inputs_.wind_ned = e.wind_ned;
+  inputs_.tau_external = s_.external_wrench + e.disturbance();
+}
+
 RunResult Simulation::run(const std::function<void(const Row&)>& sink,
                           const std::function<void(double)>& progress) {
   RunResult result;
   const long report_every = std::max(1L, s_.steps / 200);
   sink(row(0));
   for (long k = 1; k <= s_.steps; ++k) {
+    sampleEnvironment((k - 1) * s_.step);
     step(model_, s_.integrator, s_.attitude, inputs_, s_.step, x_);
     if (!x_.allFinite()) {
       result.finite = false;

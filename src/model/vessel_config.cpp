@@ -138,6 +138,23 @@ bool readVesselParams(const YAML::Node& root, VesselParams* out, Problems* probl
     q.blend_speed = r.number("blend_speed");
     r.finish();
   }
+  p.has_windage = top.has("windage");
+  if (p.has_windage) {
+    YamlReader r = top.child("windage");
+    WindageParams& w = p.windage;
+    w.frontal_area = r.number("frontal_area");
+    w.lateral_area = r.number("lateral_area");
+    w.lateral_centroid_height = r.number("lateral_centroid_height");
+    w.lateral_centroid_x = r.number("lateral_centroid_x", 0.0);
+    w.length_overall = r.number("length_overall");
+    w.transverse_drag = r.number("transverse_drag");
+    w.longitudinal_drag_bow = r.number("longitudinal_drag_bow");
+    w.longitudinal_drag_stern = r.number("longitudinal_drag_stern");
+    w.cross_force = r.number("cross_force");
+    w.roll_moment_factor = r.number("roll_moment_factor");
+    w.include_still_air = r.boolean("include_still_air", true);
+    r.finish();
+  }
   top.finish();
   found.appendUnlessKnown(p.validate());  // range checks of keys that were read well
   problems->append(found);

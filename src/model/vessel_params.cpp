@@ -77,6 +77,20 @@ void RigParams::validate(Problems& p) const {
   }
 }
 
+void WindageParams::validate(Problems& p, const std::string& k) const {
+  p.requireRange(k + "frontal_area", frontal_area, 0.0, 1e5, "m^2", true);
+  p.requireRange(k + "lateral_area", lateral_area, 0.0, 1e5, "m^2", true);
+  p.requireRange(k + "lateral_centroid_height", lateral_centroid_height, 0.0, 100.0, "m", true);
+  p.requireRange(k + "length_overall", length_overall, 0.0, 500.0, "m", true);
+  p.requireRange(k + "lateral_centroid_x", lateral_centroid_x, -0.5 * length_overall,
+                 0.5 * length_overall, "m (within +-length_overall/2)");
+  p.requireRange(k + "transverse_drag", transverse_drag, 0.0, 3.0, "-", true);
+  p.requireRange(k + "longitudinal_drag_bow", longitudinal_drag_bow, 0.0, 3.0, "-", true);
+  p.requireRange(k + "longitudinal_drag_stern", longitudinal_drag_stern, 0.0, 3.0, "-", true);
+  p.requireRange(k + "cross_force", cross_force, 0.0, 1.0, "-");
+  p.requireRange(k + "roll_moment_factor", roll_moment_factor, 0.0, 5.0, "-");
+}
+
 Problems VesselParams::validate() const {
   Problems p;
   constants.validate(p, "constants.");
@@ -87,6 +101,7 @@ Problems VesselParams::validate() const {
   ballast.validate(p, "ballast.");
   rig.validate(p);
   if (has_resistance) resistance.validate(p, "resistance.");
+  if (has_windage) windage.validate(p, "windage.");
   return p;
 }
 

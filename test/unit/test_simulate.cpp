@@ -165,12 +165,48 @@ TEST(Simulate, RefusesMalformedYaml) {
   expectRefused("vessel: otter_usv.yaml\nstep: [0.01\n", {"is not valid YAML"});
 }
 
-TEST(Simulate, RefusesPartsTheVesselOrTheModelDoesNotHave) {
-  expectRefused("commands: {rudder_angle: 0.1}\nenvironment: {wind: {speed: 5, gusts: true}, waves: {significant_height: 0.5}}\n",
-                {"commands.rudder_angle = 0.1: the vessel otter_usv has no rudder: only 0 is accepted",
-                 "environment.wind.speed = 5: the vessel otter_usv has no sail and wind on the hull is not modelled yet",
-                 "environment.wind.gusts = true: gusts are not modelled yet",
-                 "environment.waves.significant_height = 0.5: the sea state (waves) is not modelled yet"});
+/// The Otter file without its `windage` section (the last one of the file).
+std::string otterWithoutWindage() {
+  std::ifstream in(std::string(CATAMARAN_SIM_CONFIG_DIR) + "/otter_usv.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto pos = text.find("\nwindage:");
+  EXPECT_NE(pos, std::string::npos);
+  return writeTempFile("no_windage.yaml", text.substr(0, pos) + "\n");
+}
+
+TEST(Simulate, RefusesPartsTheVesselDoesNotHave) {
+  expectRefused("commands: {rudder_angle: 0.1}\n",
+                {"commands.rudder_angle = 0.1: the vessel otter_usv has no rudder: only 0 is accepted"});
+  // Wind on a vessel with neither a sail nor a windage section would act on nothing.
+  expectRefused("environment: {wind: {speed: 5}}\n",
+                {"environment.wind.speed = 5: the vessel otter_usv has neither a sail nor a `windage` section"},
+                otterWithoutWindage());
+}
+
+TEST(Simulate, RefusesBadEnvironment) {
+  expectRefused(
+      "environment:\n"
+      "  wind: {speed: -2, reference_height: 5000, direction_from_deg: 400}\n"
+      "  current: {speed: .nan, time_constant: 0}\n"
+      "  waves: {significant_height: 0.5, peak_period: 0, spreading_exponent: 0.5, components: 0}\n",
+      {"environment.wind.speed = -2: must be in [0, 60] [m/s]",
+       "environment.wind.reference_height = 5000: must be in [0.5, 100] [m]",
+       "environment.wind.direction_from_deg = 400: must be in [-360, 360] [deg]",
+       "environment.current.speed = nan: must be in [0, 10] [m/s]",
+       "environment.current.time_constant = 0: must be in [1, 1e+06] [s]",
+       "environment.waves.peak_period = 0: must be in (0, 30] [s]",
+       "environment.waves.spreading_exponent = 0.5",
+       "environment.waves.components = 0"});
+  // Spectra with no energy: gusts on a wind of 0, a band that misses the sea's energy; and a
+  // sea too steep to exist.
+  expectRefused("environment: {wind: {speed: 0, gusts: true}}\n",
+                {"environment.wind.gusts = true: the gust spectrum scales with the mean speed and has no energy"});
+  expectRefused("environment: {waves: {significant_height: 0.5, peak_period: 3, min_frequency_ratio: 0.95, max_frequency_ratio: 1.05}}\n",
+                {"environment.waves.min_frequency_ratio, max_frequency_ratio = 0.95, 1.05: a band that holds >= 90 %"});
+  expectRefused("environment: {waves: {significant_height: 3, peak_period: 2}}\n",
+                {"environment.waves.significant_height = 3: <= 0.416", "steeper seas break"});
 }
 
 TEST(Simulate, ReportsBlowUpAndKeepsFiniteRows) {

@@ -1,12 +1,12 @@
 /// \file scenario.h
 /// \brief A `simulate` scenario (DESIGN.md §6): vessel, integrator, step, duration, initial
-/// state, constant commands, an external wrench and the environment. Parts that are not
-/// modelled yet accept only values without effect; anything else is an error, never ignored.
+/// state, constant commands, an external wrench and the environment (wind, current, waves).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "catamaran_sim/model/environment_params.h"
 #include "catamaran_sim/model/integrator.h"
 #include "catamaran_sim/model/problems.h"
 #include "catamaran_sim/model/vessel_params.h"
@@ -29,15 +29,8 @@ struct Scenario {
   Vec2 n_cmd = Vec2::Zero();                 ///< constant propeller commands [rad/s]
   double rudder_cmd = 0.0, sail_cmd = 0.0;   ///< constant angle commands [rad]
   double rudder0 = 0.0, sail0 = 0.0;         ///< initial servo angles [rad]
-  double wind_speed = 0.0;                   ///< true wind at the sail's reference height [m/s]
-  double wind_direction_from_deg = 0.0;      ///< where it blows FROM, clockwise from north [deg]
   Vec6 external_wrench = Vec6::Zero();       ///< constant, body FRD about the CO [N, N m]
-  double current_speed = 0.0;                ///< [m/s]
-  double current_direction_to_deg = 0.0;     ///< where it sets to, clockwise from north [deg]
-  /// \brief The current as a NED velocity [m/s].
-  Vec2 currentNed() const;
-  /// \brief The true wind as a NED air velocity (where it blows TO) [m/s].
-  Vec3 windNed() const;
+  EnvironmentParams environment;             ///< wind, current, waves (environment_config.h)
 };
 
 /// \brief Reads and checks a scenario file; `config_dir` is where bare vessel file names are

@@ -1,6 +1,8 @@
 /// \file simulation.h
 /// \brief Runs a Scenario with the core: fixed steps t_k = k h, a row every `output_every`
-/// steps (row 0 is the initial state), blow-up detection after every step.
+/// steps (row 0 is the initial state), blow-up detection after every step. Wind, current and
+/// the disturbances are evaluated at the state of t_k and held over the step k -> k+1, as the
+/// nodes do.
 #pragma once
 
 #include <array>
@@ -8,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "catamaran_sim/model/environment.h"
 #include "catamaran_sim/model/scenario.h"
 #include "catamaran_sim/model/vessel_model.h"
 
@@ -36,13 +39,17 @@ class Simulation {
   RunResult run(const std::function<void(const Row&)>& sink,
                 const std::function<void(double)>& progress = nullptr);
   const StateVector& state() const { return x_; }
+  const Environment& environment() const { return env_; }
   /// \brief Columns to write: 15, or 17 for a vessel with rudders or a sail.
   int columnCount() const;
 
  private:
   Row row(long k) const;
+  /// \brief Sets the inputs' wind, current and external wrench for the step from t.
+  void sampleEnvironment(double t);
   const VesselModel& model_;
   Scenario s_;
+  Environment env_;
   Inputs inputs_;
   StateVector x_;
   double psi_unwrapped_;  ///< continuous heading [rad] (quaternion option)

@@ -106,6 +106,26 @@ struct RigParams {
   void validate(Problems& p) const;
 };
 
+/// \brief The above-water body, for the wind on the hull (hull_windage.h): projected areas and
+/// the Blendermann (1994) coefficients of the nearest ship type (Fossen 2021 table 10.2).
+struct WindageParams {
+  double frontal_area = 0.3;             ///< A_F [m^2]
+  double lateral_area = 0.8;             ///< A_L [m^2]
+  double lateral_centroid_height = 0.2;  ///< s_H, centroid of A_L above the waterline [m]
+  double lateral_centroid_x = 0.0;       ///< s_L, centroid of A_L ahead of the CO [m]
+  double length_overall = 2.0;           ///< L_oa [m]
+  double transverse_drag = 0.90;         ///< CD_t [-]
+  double longitudinal_drag_bow = 0.55;   ///< CD_l,AF(0), wind from ahead [-]
+  double longitudinal_drag_stern = 0.60; ///< CD_l,AF(pi), wind from astern [-]
+  double cross_force = 0.60;             ///< delta [-]
+  double roll_moment_factor = 1.1;       ///< kappa [-]
+  /// false: the hull's damping already holds the air drag of moving through still air (as
+  /// the Otter's X_u, set from its top speed, does), so only the difference the wind makes is
+  /// applied: tau(wind and motion) - tau(motion alone).
+  bool include_still_air = true;
+  void validate(Problems& p, const std::string& prefix) const;
+};
+
 struct VesselParams {
   std::string name = "otter_usv";
   PhysicalConstants constants;
@@ -119,6 +139,9 @@ struct VesselParams {
   /// ITTC-1957 friction and wave-making resistance of hull_resistance.h (sailing speeds).
   bool has_resistance = false;
   ResistanceParams resistance;
+  /// \brief With a `windage` section the wind acts on the hull above water.
+  bool has_windage = false;
+  WindageParams windage;
   std::string polar_dir = "config/polars";  ///< where `section` CSV files are (beside the vessel file)
   /// \brief Every problem of every part, keys as in the YAML file.
   Problems validate() const;
