@@ -59,10 +59,13 @@ add_library(catamaran_core STATIC
   src/model/environment_fields.cpp
   src/model/wave_field.cpp
   src/model/hull_windage.cpp
-  src/model/environment.cpp)
+  src/model/environment.cpp
+  src/model/fast_trig.cpp)
 add_dependencies(catamaran_core check_core_free_of_ros)
 # errno is never read: let the compiler inline sqrt and friends (IEEE results unchanged).
-target_compile_options(catamaran_core PRIVATE -fno-math-errno)
+# No fused multiply-add contraction either: the AVX2 clones of fast_trig.cpp then round like
+# the baseline ones, and a run gives the same bits on any x86-64.
+target_compile_options(catamaran_core PRIVATE -fno-math-errno -ffp-contract=off)
 target_include_directories(catamaran_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # yaml-cpp's static archive where Debian ships it, so that `simulate` can be a static program.

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "catamaran_sim/model/environment.h"
 #include "catamaran_sim/model/integrator.h"
 #include "catamaran_sim/model/scenario.h"
 #include "catamaran_sim/model/simulation.h"
@@ -114,6 +115,65 @@ void BM_Rk4StepSailingQuaternion(benchmark::State& state) {
   runSteps(state, cm::Integrator::kRk4, cm::Attitude::kQuaternion, catamaran(), sailingInputs());
 }
 
+// The whole model in a full sea: every step samples the environment at t_k (NORSOK gusts,
+// 64 harmonics; wind direction and current speed and direction, 32 Gauss-Markov harmonics
+// each; waves of `components` harmonics, short-crested; wind on the hull) and takes one RK4
+// step of the sailing catamaran with it, as `simulate` does.
+void BM_Rk4StepSailingInFullEnvironment(benchmark::State& state) {
+  cm::EnvironmentParams e;
+  e.wind.speed = 6.0;
+  e.wind.direction_from_deg = 30.0;
+  e.wind.gusts = true;
+  e.current = {0.3, 120.0, 0.05, 5.0, 300.0, 1};
+  e.waves.significant_height = 0.3;
+  e.waves.peak_period = 3.0;
+  e.waves.spreading_exponent = 2.0;
+  e.waves.components = static_cast<int>(state.range(0));
+  if (!e.validate().empty()) {
+    state.SkipWithError(e.validate().str().c_str());
+    return;
+  }
+  const cm::VesselModel& model = catamaran();
+  const cm::Environment env(e, model);
+  const double h = 0.01;  // [s]
+  const cm::StateVector x0 = movingState(cm::Attitude::kEuler);
+  cm::StateVector x = x0;
+  cm::Inputs in = sailingInputs();
+  long k = 0;
+  for (auto _ : state) {
+    if (++k == 10000) {
+      k = 0;
+      x = x0;
+    }
+    const cm::EnvironmentSample s =
+        env.sample(k * h, x(cm::kPos), x(cm::kPos + 1), x(cm::kAtt + 2), x.segment<6>(cm::kNu));
+    in.wind_ned = s.wind_ned;
+    in.current_ned = s.current_ned;
+    in.tau_external = s.disturbance();
+    cm::step(model, cm::Integrator::kRk4, cm::Attitude::kEuler, in, h, x);
+    benchmark::DoNotOptimize(x);
+  }
+  if (!x.allFinite()) state.SkipWithError("state became non-finite");
+}
+
+// The environment sample alone (the same sea).
+void BM_EnvironmentSample(benchmark::State& state) {
+  cm::EnvironmentParams e;
+  e.wind.speed = 6.0;
+  e.wind.gusts = true;
+  e.current = {0.3, 120.0, 0.05, 5.0, 300.0, 1};
+  e.waves.significant_height = 0.3;
+  e.waves.peak_period = 3.0;
+  e.waves.components = static_cast<int>(state.range(0));
+  const cm::Environment env(e, catamaran());
+  const cm::Vec6 nu = (cm::Vec6() << 1.5, -0.1, 0, 0, 0, 0.2).finished();
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.01;
+    benchmark::DoNotOptimize(env.sample(t, 3.0, 4.0, 0.5, nu));
+  }
+}
+
 // The reference scenario (60 s, 6000 RK4 steps, 601 rows) in-process, every row formatted as
 // shortest round-trip CSV text into a string like `simulate` does (no file I/O, no YAML parse).
 void BM_SimulateCTurn(benchmark::State& state) {
@@ -167,6 +227,8 @@ BENCHMARK(BM_Rk4StepQuaternion);
 BENCHMARK(BM_SemiImplicitEulerStep);
 BENCHMARK(BM_Rk4StepSailing);
 BENCHMARK(BM_Rk4StepSailingQuaternion);
+BENCHMARK(BM_Rk4StepSailingInFullEnvironment)->Arg(100);
+BENCHMARK(BM_EnvironmentSample)->Arg(100);
 BENCHMARK(BM_SimulateCTurn)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

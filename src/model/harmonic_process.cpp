@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "catamaran_sim/model/fast_trig.h"
+
 namespace catamaran_sim {
 namespace model {
 
@@ -42,22 +44,26 @@ HarmonicProcess HarmonicProcess::fromSpectrum(const std::function<double(double)
     // energy band by band wherever the jittered frequency falls.
     const double energy = log ? integrate([&](double y) { return spectrum(std::exp(y)) * std::exp(y); }, lo, hi, 16)
                               : integrate(spectrum, lo, hi, 16);
-    p.harmonics_.push_back({std::sqrt(2.0 * std::max(energy, 0.0)), omega, phase});
+    p.push({std::sqrt(2.0 * std::max(energy, 0.0)), omega, phase});
   }
   return p;
 }
 
+void HarmonicProcess::push(const Harmonic& h) {
+  harmonics_.push_back(h);
+  amplitudes_.push_back(h.amplitude);
+  omegas_.push_back(h.omega);
+  phases_.push_back(h.phase);
+}
+
 double HarmonicProcess::value(double t) const {
-  double x = 0.0;
-  for (const Harmonic& h : harmonics_) x += h.amplitude * std::cos(h.omega * t + h.phase);
-  return x;
+  return sumOfCosines(amplitudes_.data(), omegas_.data(), phases_.data(),
+                      static_cast<int>(harmonics_.size()), t);
 }
 
 double HarmonicProcess::rate(double t) const {
-  double x = 0.0;
-  for (const Harmonic& h : harmonics_)
-    x -= h.amplitude * h.omega * std::sin(h.omega * t + h.phase);
-  return x;
+  return sumOfCosineRates(amplitudes_.data(), omegas_.data(), phases_.data(),
+                          static_cast<int>(harmonics_.size()), t);
 }
 
 double HarmonicProcess::variance() const {
@@ -68,6 +74,7 @@ double HarmonicProcess::variance() const {
 
 void HarmonicProcess::scale(double factor) {
   for (Harmonic& h : harmonics_) h.amplitude *= factor;
+  for (double& a : amplitudes_) a *= factor;
 }
 
 double integrate(const std::function<double(double)>& f, double a, double b, int n) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "catamaran_sim/model/fast_trig.h"
 #include "catamaran_sim/model/harmonic_process.h"
 #include "catamaran_sim/model/spectra.h"
 
@@ -63,6 +64,14 @@ WaveField::WaveField(const WaveParams& p, double g) : p_(p), omega_p_(2.0 * M_PI
     c.cos_chi = std::cos(chi);
     c.sin_chi = std::sin(chi);
     components_.push_back(c);
+    amplitude_.push_back(c.amplitude);
+    omega_.push_back(c.omega);
+    k_cos_.push_back(c.wave_number * c.cos_chi);
+    k_sin_.push_back(c.wave_number * c.sin_chi);
+    phase_.push_back(c.phase);
+    slope_amplitude_.push_back(c.amplitude * c.wave_number);
+    cos_chi_.push_back(c.cos_chi);
+    sin_chi_.push_back(c.sin_chi);
   }
 }
 
@@ -73,10 +82,19 @@ double WaveField::spectrum(double omega) const {
 }
 
 double WaveField::elevation(double north, double east, double t) const {
+  constexpr int kChunk = 64;
+  double x[kChunk], sn[kChunk], cs[kChunk];
   double zeta = 0.0;
-  for (const WaveComponent& c : components_)
-    zeta += c.amplitude *
-            std::cos(c.omega * t - c.wave_number * (north * c.cos_chi + east * c.sin_chi) + c.phase);
+  const int n = static_cast<int>(components_.size());
+  for (int start = 0; start < n; start += kChunk) {
+    const int m = std::min(kChunk, n - start);
+    for (int i = 0; i < m; ++i) {
+      const int j = start + i;
+      x[i] = omega_[j] * t - (north * k_cos_[j] + east * k_sin_[j]) + phase_[j];
+    }
+    sinCosArray(x, sn, cs, m);
+    for (int i = 0; i < m; ++i) zeta += amplitude_[start + i] * cs[i];
+  }
   return zeta;
 }
 
@@ -94,21 +112,30 @@ WaveLoads::WaveLoads(double rho, double g, double length, double beam, double dr
     : force_gain_(rho * g * beam * length * draft),
       yaw_gain_(rho * g * beam * length * (length * length - beam * beam) / 24.0) {}
 
-Vec6 WaveLoads::wrench(const WaveField& waves, double north, double east, double psi, double t,
+Vec6 WaveLoads::wrench(const WaveField& w, double north, double east, double psi, double t,
                        double* elevation) const {
+  constexpr int kChunk = 64;
+  double th[kChunk], sn[kChunk], cs[kChunk];
   const double cpsi = std::cos(psi), spsi = std::sin(psi);
   double x = 0.0, y = 0.0, n = 0.0, zeta = 0.0;
-  for (const WaveComponent& c : waves.components()) {
-    const double theta =
-        c.omega * t - c.wave_number * (north * c.cos_chi + east * c.sin_chi) + c.phase;
-    const double sin_t = std::sin(theta), cos_t = std::cos(theta);
-    const double slope = c.amplitude * c.wave_number * sin_t;  // d zeta / d(travel direction)
-    const double cos_b = c.cos_chi * cpsi + c.sin_chi * spsi;  // beta = chi - psi
-    const double sin_b = c.sin_chi * cpsi - c.cos_chi * spsi;
-    x += cos_b * slope;
-    y += sin_b * slope;
-    n += 2.0 * sin_b * cos_b * slope * slope;
-    zeta += c.amplitude * cos_t;
+  const int count = static_cast<int>(w.components_.size());
+  for (int start = 0; start < count; start += kChunk) {
+    const int m = std::min(kChunk, count - start);
+    for (int i = 0; i < m; ++i) {
+      const int j = start + i;
+      th[i] = w.omega_[j] * t - (north * w.k_cos_[j] + east * w.k_sin_[j]) + w.phase_[j];
+    }
+    sinCosArray(th, sn, cs, m);
+    for (int i = 0; i < m; ++i) {
+      const int j = start + i;
+      const double slope = w.slope_amplitude_[j] * sn[i];  // d zeta / d(travel direction)
+      const double cos_b = w.cos_chi_[j] * cpsi + w.sin_chi_[j] * spsi;  // beta = chi - psi
+      const double sin_b = w.sin_chi_[j] * cpsi - w.cos_chi_[j] * spsi;
+      x += cos_b * slope;
+      y += sin_b * slope;
+      n += 2.0 * sin_b * cos_b * slope * slope;
+      zeta += w.amplitude_[j] * cs[i];
+    }
   }
   if (elevation) *elevation = zeta;
   Vec6 tau = Vec6::Zero();

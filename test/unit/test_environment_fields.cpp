@@ -5,10 +5,12 @@
 
 #include <cmath>
 #include <complex>
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
 #include "catamaran_sim/model/environment.h"
+#include "catamaran_sim/model/fast_trig.h"
 #include "catamaran_sim/model/spectra.h"
 #include "test_support.h"
 
@@ -330,4 +332,23 @@ TEST(HullWindage, BlendermannCoefficientsHaveTheirSignsAndSymmetry) {
   const Vec3 wind(-4.0, 2.0, 0.0);
   const Vec6 diff = w.wrench(nu, 1.0, wind) - w.wrench(nu, 1.0, Vec3::Zero());
   EXPECT_LE((no_still.wrench(nu, 1.0, wind) - diff).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(FastTrig, FastSinCosMatchesTheLibrary) {
+  // Every angle the harmonic sums meet in a long run (|w t| up to 1e6 rad: 8 rad/s for 35 h).
+  std::vector<double> x;
+  for (double v = -1e6; v < 1e6; v += 0.3337) x.push_back(v);
+  for (double v = -7.0; v < 7.0; v += 1e-4) x.push_back(v);  // every quadrant boundary
+  for (int k = -64; k <= 64; ++k) x.push_back(k * M_PI / 4);
+  std::vector<double> s(x.size()), c(x.size());
+  sinCosArray(x.data(), s.data(), c.data(), static_cast<int>(x.size()));
+  double worst = 0;
+  for (size_t i = 0; i < x.size(); ++i)
+    worst = std::max({worst, std::abs(s[i] - std::sin(x[i])), std::abs(c[i] - std::cos(x[i]))});
+  std::printf("[ measured ] fast sin/cos vs std over %zu angles: max abs difference %.3g\n", x.size(), worst);
+  EXPECT_LE(worst, 1e-15);
+  double one = 0, two = 0;
+  sinCos(0.5, &one, &two);
+  EXPECT_NEAR(one, std::sin(0.5), 1e-16);
+  EXPECT_NEAR(two, std::cos(0.5), 1e-16);
 }

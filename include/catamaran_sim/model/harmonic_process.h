@@ -58,7 +58,9 @@ class HarmonicProcess {
   bool empty() const { return harmonics_.empty(); }
 
  private:
+  void push(const Harmonic& h);
   std::vector<Harmonic> harmonics_;
+  std::vector<double> amplitudes_, omegas_, phases_;  ///< the same, one array each (fast_trig.h)
 };
 
 /// \brief Integral of f over [a, b] by composite Simpson with n (even) intervals.

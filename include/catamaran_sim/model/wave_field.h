@@ -43,9 +43,12 @@ class WaveField {
   bool calm() const { return components_.empty(); }
 
  private:
+  friend class WaveLoads;
   WaveParams p_;
   double omega_p_;
   std::vector<WaveComponent> components_;
+  /// The components one array each (fast_trig.h): A, w, k cos chi, k sin chi, phi, A k.
+  std::vector<double> amplitude_, omega_, k_cos_, k_sin_, phase_, slope_amplitude_, cos_chi_, sin_chi_;
 };
 
 /// \brief Encounter frequency w_e = w - k U cos(beta) (Fossen 2011 eq. 8.84), beta the
