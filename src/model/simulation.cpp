@@ -7,12 +7,20 @@
 namespace catamaran_sim {
 namespace model {
 
-const char* const kRowColumns[17] = {"t", "x", "y", "z", "phi", "theta", "psi", "u", "v",
-                                     "w", "p", "q", "r", "n1", "n2", "rudder_angle", "sail_angle"};
+const char* const kRowColumns[22] = {
+    "t", "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r", "n1", "n2",
+    "rudder_angle", "sail_angle", "wind_north", "wind_east", "current_north", "current_east",
+    "wave_elevation"};
 
-int Simulation::columnCount() const {
+std::vector<int> Simulation::columns() const {
+  std::vector<int> c;
+  for (int i = 0; i < 15; ++i) c.push_back(i);
   const RigParams& rig = s_.vessel.rig;
-  return rig.rudders.empty() && !rig.has_sail ? 15 : 17;
+  if (!rig.rudders.empty() || rig.has_sail) c.insert(c.end(), {15, 16});
+  const EnvironmentParams& e = s_.environment;
+  if (e.wind.speed > 0.0 || e.current.speed > 0.0 || e.current.varies() || !e.waves.calm())
+    for (int i = 17; i < 22; ++i) c.push_back(i);
+  return c;
 }
 
 Simulation::Simulation(const VesselModel& model, const Scenario& scenario)
@@ -44,6 +52,12 @@ Row Simulation::row(long k) const {
   r[14] = x_(kProp + 1);
   r[15] = x_(kRudder);
   r[16] = x_(kSail);
+  const EnvironmentSample env = env_.sample(r[0], x_(kPos), x_(kPos + 1), r[6], x_.segment<6>(kNu));
+  r[17] = env.wind_ned(0);
+  r[18] = env.wind_ned(1);
+  r[19] = env.current_ned(0);
+  r[20] = env.current_ned(1);
+  r[21] = env.elevation;
   return r;
 }
 

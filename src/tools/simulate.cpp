@@ -68,10 +68,16 @@ int main(int argc, char** argv) {
   }
   ct::ProgressBar bar(scenario.duration);
   cm::Simulation sim(*model, scenario);
-  const int columns = sim.columnCount();
-  csv.header(std::vector<std::string>(cm::kRowColumns, cm::kRowColumns + columns));
-  const cm::RunResult res = sim.run([&](const cm::Row& r) { csv.row(r.data(), columns); },
-                                    [&](double f) { bar.update(f); });
+  const std::vector<int> columns = sim.columns();
+  std::vector<std::string> names;
+  for (int c : columns) names.push_back(cm::kRowColumns[c]);
+  csv.header(names);
+  std::vector<double> values(columns.size());
+  const auto write = [&](const cm::Row& r) {
+    for (size_t i = 0; i < columns.size(); ++i) values[i] = r[columns[i]];
+    csv.row(values.data(), static_cast<int>(values.size()));
+  };
+  const cm::RunResult res = sim.run(write, [&](double f) { bar.update(f); });
   bar.finish();
   if (!csv.commit()) {
     std::fprintf(stderr, "simulate: writing %s failed: %s\n", out_path.c_str(), std::strerror(errno));

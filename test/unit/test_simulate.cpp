@@ -128,6 +128,49 @@ TEST(Simulate, WritesDesignColumnsAndRowTiming) {
   EXPECT_EQ(csv.rows[0], std::vector<double>(15, 0.0));  // row 0: the initial state
 }
 
+TEST(Simulate, EnvironmentColumnsAreTheSameAtStepsOf10And1Ms) {
+  // Gusts, a varying current and a short-crested sea on the sailing catamaran, 120 s at
+  // h = 0.01 s and h = 0.001 s, a row every 0.1 s: the wind and current the boat met are
+  // functions of time and seed alone, so the columns agree at every common time.
+  const std::string env =
+      "commands: {sail_angle: 0.8}\n"
+      "environment:\n"
+      "  wind: {speed: 6, direction_from_deg: 300, gusts: true, seed: 5}\n"
+      "  current: {speed: 0.3, direction_to_deg: 80, speed_std: 0.05, direction_std_deg: 5, seed: 6}\n"
+      "  waves: {significant_height: 0.3, peak_period: 3, direction_from_deg: 290, spreading_exponent: 2, seed: 7}\n";
+  const std::string vessel = std::string(CATAMARAN_SIM_CONFIG_DIR) + "/catamaran.yaml";
+  Csv runs[2];
+  const char* steps[2] = {"step: 0.01\nduration: 120\noutput_every: 10\n", "step: 0.001\nduration: 120\noutput_every: 100\n"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string path = writeTempFile("env.yaml", "vessel: " + vessel + "\n" + steps[i] + env);
+    const RunOutput r = runSimulate(path, path + ".csv");
+    ASSERT_EQ(r.status, 0) << r.stderr_text;
+    runs[i] = readCsv(path + ".csv");
+  }
+  const std::vector<std::string> tail = {"wind_north", "wind_east", "current_north", "current_east", "wave_elevation"};
+  ASSERT_EQ(runs[0].header.size(), 22u);
+  EXPECT_EQ(std::vector<std::string>(runs[0].header.end() - 5, runs[0].header.end()), tail);
+  ASSERT_EQ(runs[0].rows.size(), runs[1].rows.size());
+  double wind_current = 0, elevation = 0, speed_min = 1e9, speed_max = 0;
+  for (size_t k = 0; k < runs[0].rows.size(); ++k) {
+    const auto &a = runs[0].rows[k], &b = runs[1].rows[k];
+    for (int c = 17; c < 21; ++c) wind_current = std::max(wind_current, std::abs(a[c] - b[c]));
+    elevation = std::max(elevation, std::abs(a[21] - b[21]));
+    const double speed = std::hypot(a[17], a[18]);
+    speed_min = std::min(speed_min, speed);
+    speed_max = std::max(speed_max, speed);
+  }
+  // The elevation met at the CO is not compared: it depends on where the boat is, and the
+  // trajectories differ at first order in h (the environment is held over each step, as the
+  // nodes hold it) and more as an unsteered boat's heading wanders. The field itself agrees
+  // at fixed points to 0 (test_environment_fields).
+  std::printf("[ measured ] h 0.01 vs 0.001 s: wind and current columns differ by %.3g; the wave "
+              "elevation met at the CO by %.3g m (other positions); gusts %.2f..%.2f m/s\n",
+              wind_current, elevation, speed_min, speed_max);
+  EXPECT_LE(wind_current, 1e-12);
+  EXPECT_GT(speed_max - speed_min, 0.5);  // the gusts are there
+}
+
 TEST(Simulate, RefusesMissingKey) {
   expectRefused("vessel: otter_usv.yaml\nstep: 0.01\n", {"duration = (missing)"});
 }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "catamaran_sim/model/environment.h"
 #include "catamaran_sim/model/scenario.h"
@@ -19,10 +20,13 @@ namespace model {
 
 /// \brief One output row: t, x, y, z, phi, theta, psi, u, v, w, p, q, r, n1, n2 (Fossen's
 /// frames; psi unwrapped, continuous in time, for both attitude options), then the extra
-/// columns rudder_angle, sail_angle [rad] (the servo states), written for a vessel with a rig.
-using Row = std::array<double, 17>;
+/// columns rudder_angle, sail_angle [rad] (the servo states), written for a vessel with a rig,
+/// and wind_north, wind_east (true wind at the sail's reference height, NED, where it blows
+/// TO), current_north, current_east [m/s] and wave_elevation at the CO [m], written when the
+/// environment is not calm.
+using Row = std::array<double, 22>;
 /// \brief Column names of Row, in order.
-extern const char* const kRowColumns[17];
+extern const char* const kRowColumns[22];
 
 struct RunResult {
   bool finite = true;        ///< false if the state became non-finite
@@ -40,8 +44,9 @@ class Simulation {
                 const std::function<void(double)>& progress = nullptr);
   const StateVector& state() const { return x_; }
   const Environment& environment() const { return env_; }
-  /// \brief Columns to write: 15, or 17 for a vessel with rudders or a sail.
-  int columnCount() const;
+  /// \brief Indices into Row of the columns to write: the first 15, then the rig's two for a
+  /// vessel with rudders or a sail, then the environment's five unless it is calm.
+  std::vector<int> columns() const;
 
  private:
   Row row(long k) const;
