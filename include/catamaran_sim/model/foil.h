@@ -107,9 +107,9 @@ class Foil {
   std::shared_ptr<const Polar> polar_;
   double half_rho_area_;   ///< rho A / 2 [kg/m]
   double lift_factor_;     ///< finite-span lift slope factor AR / (AR + 2) [-]
+  double induced_factor_;  ///< 1 / (pi e AR) [-]
   double cd_min_;          ///< section drag at zero lift [-]
   double drag_factor_;     ///< finite-span scaling of the drag above it [-]
-  double induced_factor_;  ///< 1 / (pi e AR) [-]
 };
 
 }  // namespace model
