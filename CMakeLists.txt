@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-  std_srvs tf2 tf2_ros)
+  std_srvs tf2 tf2_ros visualization_msgs dynamic_reconfigure)
 # catkin puts the devel space's Python folder on PYTHONPATH only if it exists when catkin is
 # configured; the message modules are generated into it later. Create it first, so that a
 # fresh build's rostests can import catamaran_sim.msg and .srv.
@@ -18,14 +18,16 @@ find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
-add_message_files(FILES ActuatorCommand.msg ActuatorState.msg ForceBreakdown.msg)
+add_message_files(FILES ActuatorCommand.msg ActuatorState.msg ForceBreakdown.msg SeaState.msg)
 add_service_files(FILES Reset.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# environment_node's mean wind, current and sea state (before catkin_package).
+generate_dynamic_reconfigure_options(cfg/Environment.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES catamaran_core
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs nav_msgs
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs nav_msgs dynamic_reconfigure
 )
 
 # ---------------------------------------------------------------------------------------------
@@ -92,15 +94,19 @@ add_library(catamaran_ros STATIC
   src/ros/dynamics_node.cpp
   src/ros/dynamics_publish.cpp
   src/ros/actuator_node.cpp
-  src/ros/actuator_publish.cpp)
+  src/ros/actuator_publish.cpp
+  src/ros/environment_node.cpp
+  src/ros/environment_publish.cpp)
 target_include_directories(catamaran_ros PUBLIC ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
 target_link_libraries(catamaran_ros PUBLIC catamaran_core ${catkin_LIBRARIES})
-add_dependencies(catamaran_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(catamaran_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 add_executable(dynamics_node src/nodes/dynamics_node.cpp)
 target_link_libraries(dynamics_node catamaran_ros)
 add_executable(actuator_node src/nodes/actuator_node.cpp)
 target_link_libraries(actuator_node catamaran_ros)
+add_executable(environment_node src/nodes/environment_node.cpp)
+target_link_libraries(environment_node catamaran_ros)
 
 # ---------------------------------------------------------------------------------------------
 # Command-line tools (no ROS master needed).
@@ -139,7 +145,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS simulate polar dynamics_node actuator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS simulate polar dynamics_node actuator_node environment_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

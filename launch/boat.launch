@@ -1,14 +1,31 @@
 <?xml version="1.0"?>
 <!-- One boat in its own namespace: dynamics_node, actuator_node (rudders, wing sail, propellers:
-     actuator_wrench and the joint states), and the URDF on robot_state_publisher. Included by
-     simulation.launch and two_boats.launch; /use_sim_time is set by the including file. -->
+     actuator_wrench and the joint states), environment_node (wind, current, waves and their
+     loads on the hull) and the URDF on robot_state_publisher. Included by simulation.launch and
+     two_boats.launch; /use_sim_time is set by the including file. -->
 <launch>
   <arg name="ns" default="catamaran"/>
   <arg name="vessel" default="catamaran.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="lockstep" default="false"/>
-  <arg name="lockstep_inputs" default="[actuator_wrench]"/>
   <arg name="actuators" default="true" doc="false: no actuator_node (another node publishes actuator_wrench)"/>
+  <arg name="environment" default="true" doc="false: no environment_node (calm, unless another node publishes)"/>
+  <arg name="environment_file" default="$(find catamaran_sim)/config/environment/calm.yaml"
+       doc="wind, current and waves, as a scenario's environment: block"/>
+  <!-- Overrides of the file's values; '' = the file's. -->
+  <arg name="wind_speed" default="" doc="[m/s]"/>
+  <arg name="wind_direction_from_deg" default="" doc="[deg] clockwise from north"/>
+  <arg name="current_speed" default="" doc="[m/s]"/>
+  <arg name="current_direction_to_deg" default="" doc="[deg] clockwise from north"/>
+  <arg name="wave_height" default="" doc="significant wave height [m]"/>
+  <arg name="seed" default="" doc="seed of the gusts, current variation and wave phases"/>
+  <!-- '' = automatic: with the environment in lockstep the dynamics node waits for the
+       environment's disturbance_wrench and current too (and for actuator_wrench with actuators);
+       otherwise for actuator_wrench only. -->
+  <arg name="lockstep_inputs" default=""/>
+  <arg name="lockstep_environment" value="$(eval arg('environment') and arg('lockstep'))"/>
+  <arg name="auto_inputs" value="$(eval ('[actuator_wrench, disturbance_wrench, current]' if arg('actuators') else '[disturbance_wrench, current]') if arg('lockstep_environment') else '[actuator_wrench]')"/>
+  <arg name="inputs" value="$(eval arg('auto_inputs') if arg('lockstep_inputs') == '' else arg('lockstep_inputs'))"/>
   <arg name="owns_clock" default="true" doc="false: follow another node's /clock"/>
   <arg name="step" default="0.01"/>
   <arg name="x" default="0.0"/>
@@ -22,7 +39,7 @@
       <param name="step" value="$(arg step)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
-      <rosparam param="lockstep_inputs" subst_value="true">$(arg lockstep_inputs)</rosparam>
+      <rosparam param="lockstep_inputs" subst_value="true">$(arg inputs)</rosparam>
       <param name="publish_clock" value="$(arg owns_clock)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
       <rosparam param="initial_position" subst_value="true">[$(arg x), $(arg y), 0.0]</rosparam>
@@ -36,7 +53,25 @@
     <node if="$(arg actuators)" name="actuator_node" pkg="catamaran_sim" type="actuator_node" output="screen">
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="lockstep_environment" value="$(arg lockstep_environment)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
+    </node>
+    <node if="$(arg environment)" name="environment_node" pkg="catamaran_sim" type="environment_node"
+          output="screen">
+      <rosparam command="load" file="$(arg environment_file)"/>
+      <param name="vessel" value="$(arg vessel)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="frame_prefix" value="$(arg ns)/"/>
+      <param if="$(eval arg('wind_speed') != '')" name="wind/speed" value="$(arg wind_speed)"/>
+      <param if="$(eval arg('wind_direction_from_deg') != '')" name="wind/direction_from_deg"
+             value="$(arg wind_direction_from_deg)"/>
+      <param if="$(eval arg('current_speed') != '')" name="current/speed" value="$(arg current_speed)"/>
+      <param if="$(eval arg('current_direction_to_deg') != '')" name="current/direction_to_deg"
+             value="$(arg current_direction_to_deg)"/>
+      <param if="$(eval arg('wave_height') != '')" name="waves/significant_height" value="$(arg wave_height)"/>
+      <param if="$(eval arg('seed') != '')" name="wind/seed" value="$(arg seed)"/>
+      <param if="$(eval arg('seed') != '')" name="current/seed" value="$(arg seed)"/>
+      <param if="$(eval arg('seed') != '')" name="waves/seed" value="$(arg seed)"/>
     </node>
     <!-- Without the actuator node, zero joint states keep the rudder and sail links in tf. -->
     <node unless="$(arg actuators)" name="joint_state_publisher" pkg="joint_state_publisher"

@@ -8,8 +8,17 @@
   <arg name="vessel" default="catamaran.yaml" doc="vessel file in config/ (or an absolute path)"/>
   <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 = as fast as possible"/>
   <arg name="lockstep" default="false" doc="step only when every lockstep input stamped t_k has arrived"/>
-  <arg name="lockstep_inputs" default="[actuator_wrench]" doc="YAML list among actuator_wrench, disturbance_wrench, current"/>
+  <arg name="lockstep_inputs" default="" doc="YAML list among actuator_wrench, disturbance_wrench, current; '' = those of the running nodes"/>
   <arg name="actuators" default="true" doc="false: no actuator_node (another node publishes actuator_wrench)"/>
+  <arg name="environment" default="true" doc="false: no environment_node"/>
+  <arg name="environment_file" default="$(find catamaran_sim)/config/environment/calm.yaml"
+       doc="wind, current and waves (config/environment/*.yaml), as a scenario's environment: block"/>
+  <arg name="wind_speed" default="" doc="[m/s]; '' = the environment file's"/>
+  <arg name="wind_direction_from_deg" default="" doc="where the wind blows from, clockwise from north [deg]; '' = the file's"/>
+  <arg name="current_speed" default="" doc="[m/s]; '' = the file's"/>
+  <arg name="current_direction_to_deg" default="" doc="where the current sets to, clockwise from north [deg]; '' = the file's"/>
+  <arg name="wave_height" default="" doc="significant wave height [m]; '' = the file's"/>
+  <arg name="seed" default="" doc="one seed for gusts, current and waves; '' = the file's"/>
   <arg name="rviz" default="false" doc="start rviz with config/rviz/catamaran.rviz"/>
   <arg name="record" default="false" doc="record the namespace's topics, tf and /clock to `bag`"/>
   <arg name="bag" default="$(optenv HOME /tmp)/catamaran_sim.bag" doc="bag file written when record:=true"/>
@@ -28,6 +37,14 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="lockstep_inputs" value="$(arg lockstep_inputs)"/>
     <arg name="actuators" value="$(arg actuators)"/>
+    <arg name="environment" value="$(arg environment)"/>
+    <arg name="environment_file" value="$(arg environment_file)"/>
+    <arg name="wind_speed" value="$(arg wind_speed)"/>
+    <arg name="wind_direction_from_deg" value="$(arg wind_direction_from_deg)"/>
+    <arg name="current_speed" value="$(arg current_speed)"/>
+    <arg name="current_direction_to_deg" value="$(arg current_direction_to_deg)"/>
+    <arg name="wave_height" value="$(arg wave_height)"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="owns_clock" value="true"/>
     <arg name="step" value="$(arg step)"/>
     <arg name="x" value="$(arg x)"/>

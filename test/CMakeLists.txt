@@ -41,13 +41,18 @@ target_link_libraries(test_frame_conversions catamaran_ros gtest_main)
 find_package(rostest REQUIRED)
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(${PROJECT_SOURCE_DIR}/launch)
-foreach(t topics frames reset_pause bad_input bad_params two_boats actuator_failsafe)
-  add_rostest(integration/${t}.test DEPENDENCIES dynamics_node simulate)
+foreach(t topics frames reset_pause bad_input bad_params two_boats actuator_failsafe
+    environment environment_params)
+  add_rostest(integration/${t}.test DEPENDENCIES dynamics_node actuator_node environment_node simulate)
 endforeach()
 # Several whole lockstep runs compared with each other and with `simulate`.
 add_test(NAME lockstep_runs_identical_and_match_simulate
   COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_lockstep_runs.py $<TARGET_FILE:simulate>)
 set_tests_properties(lockstep_runs_identical_and_match_simulate PROPERTIES TIMEOUT 600)
+# The same seed gives the same wind, current, waves and odometry at real-time factors 1 and 0.
+add_test(NAME environment_deterministic_at_any_rtf
+  COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_environment_determinism.py)
+set_tests_properties(environment_deterministic_at_any_rtf PROPERTIES TIMEOUT 300)
 
 # Sailing: foils, rudders, heel, the velocity polar.
 core_gtest(test_foil unit/test_foil.cpp unit/test_support.cpp)

@@ -22,6 +22,7 @@ using model::formatNumber;
 namespace {
 constexpr double kWarnPeriod = 2.0;  // [s] wall, between warnings of one kind
 constexpr long kMaxSubsteps = 1000000;
+constexpr size_t kMaxBuffered = 10000;  // lockstep_environment: messages held per input
 
 /// One explicit Euler step of a servo toward its (saturated) command. The move is rate(cmd) h,
 /// whose size is at most max_rate h; it stops at the command instead of overshooting it.
@@ -52,6 +53,7 @@ bool ActuatorNode::readParams() {
   step_ = r.number("step", 0.01, 0.0, 0.1, "s", true);
   command_timeout_ = r.number("command_timeout", 0.5, 0.0, 3600.0, "s", true);
   lockstep_ = r.boolean("lockstep", false);
+  lockstep_environment_ = r.boolean("lockstep_environment", false);
   propellers_enabled_ = r.boolean("propellers_enabled", false);
   const std::string prefix = r.text("frame_prefix", "");
   world_frame_ = r.text("world_frame", "world");
@@ -196,11 +198,41 @@ void ActuatorNode::onFluid(bool water, const geometry_msgs::Vector3Stamped::Cons
   if (!allFinite(msg->vector)) return rejectInput(count, what, "a NaN or Inf in the vector; holding the last one");
   if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
     return rejectInput(count, what, "frame_id '" + msg->header.frame_id + "' is not '" + world_frame_ + "'");
-  const model::Vec3 ned = frames::enuToNed(fromMsg(msg->vector));
-  if (water)
-    current_ned_ << ned(0), ned(1), 0.0;  // horizontal, as the hull model takes it
-  else
-    wind_ned_ = ned;
+  model::Vec3 ned = frames::enuToNed(fromMsg(msg->vector));
+  if (water) ned(2) = 0.0;  // horizontal, as the hull model takes it
+  if (lockstep_ && lockstep_environment_) {
+    std::map<ros::Time, model::Vec3>& at = water ? current_at_ : wind_at_;
+    at[msg->header.stamp] = ned;
+    if (at.size() > kMaxBuffered) at.erase(at.begin());
+    return processPending();
+  }
+  (water ? current_ned_ : wind_ned_) = ned;
+}
+
+void ActuatorNode::processPending() {
+  while (!pending_.empty()) {
+    const ros::Time t = pending_.front()->header.stamp;
+    const auto w = wind_at_.find(t), c = current_at_.find(t);
+    if (w == wind_at_.end() || c == current_at_.end()) {
+      // Wait, unless the environment has answered a later stamp already and so skipped this one.
+      const bool skipped = !wind_at_.empty() && wind_at_.rbegin()->first > t && !current_at_.empty() &&
+                           current_at_.rbegin()->first > t;
+      if (!skipped) return;
+      ++environment_missed_;
+      last_problem_ = "lockstep: no wind or current stamped " + std::to_string(t.toSec()) + " s";
+      if (warn_missed_.due())
+        ROS_WARN("%s: %s; holding the last ones (%lu so far)", name_.c_str(), last_problem_.c_str(),
+                 environment_missed_);
+    }
+    if (w != wind_at_.end()) wind_ned_ = w->second;
+    if (c != current_at_.end()) current_ned_ = c->second;
+    const nav_msgs::Odometry::ConstPtr msg = pending_.front();
+    pending_.pop_front();
+    processOdom(*msg);
+    // Keep the entries of stamp t: a lockstep re-send at start-up repeats that odometry.
+    wind_at_.erase(wind_at_.begin(), wind_at_.lower_bound(t));
+    current_at_.erase(current_at_.begin(), current_at_.lower_bound(t));
+  }
 }
 
 void ActuatorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -219,8 +251,21 @@ void ActuatorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     return rejectInput(odom_rejected_, "odom", "frame_id '" + frame + "' is not '" + world_frame_ + "'");
   if (!child.empty() && child != base_frame_)
     return rejectInput(odom_rejected_, "odom", "child_frame_id '" + child + "' is not '" + base_frame_ + "'");
+  if (!(lockstep_ && lockstep_environment_)) return processOdom(*msg);
+  pending_.push_back(msg);
+  if (pending_.size() > kMaxBuffered) {
+    pending_.pop_front();
+    rejectInput(odom_rejected_, "odom", "more than " + std::to_string(kMaxBuffered) +
+                                            " messages waiting for wind and current: dropped the oldest");
+  }
+  processPending();
+}
 
-  const ros::Time t = msg->header.stamp;
+void ActuatorNode::processOdom(const nav_msgs::Odometry& msg) {
+  const auto& o = msg.pose.pose.orientation;
+  const auto& tw = msg.twist.twist;
+  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+  const ros::Time t = msg.header.stamp;
   if (have_odom_ && t < odom_time_) {
     ROS_WARN("%s: odometry went back in time from %.3f s to %.3f s; servos not integrated", name_.c_str(),
              odom_time_.toSec(), t.toSec());

@@ -6,6 +6,8 @@
 /// state and publishes actuator_wrench, actuator_state and joint_states with the odometry's
 /// stamp. Bad commands are rejected or saturated; no valid command for command_timeout of sim
 /// time puts the actuators into a failsafe (rudders centred, wing feathered, propellers off).
+/// With ~lockstep and ~lockstep_environment, the odometry of stamp t_k is processed only once
+/// the wind and the current stamped t_k have arrived, so that a lockstep run is deterministic.
 #pragma once
 
 #include <ros/ros.h>
@@ -14,6 +16,8 @@
 
 #include "catamaran_sim/ActuatorCommand.h"
 
+#include <deque>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +64,11 @@ class ActuatorNode {
   void onCommand(const catamaran_sim::ActuatorCommand::ConstPtr& msg);
   void onFluid(bool water, const geometry_msgs::Vector3Stamped::ConstPtr& msg);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  /// \brief Advances the actuators to a (valid) odometry message and answers it.
+  void processOdom(const nav_msgs::Odometry& msg);
+  /// \brief lockstep_environment: processes the buffered odometry whose wind and current have
+  /// arrived, in order.
+  void processPending();
   void rejectInput(unsigned long& count, const std::string& what, const std::string& why);
   /// \brief The servo angles and propeller speeds after `dt` [s] under `targets_`.
   void advance(double dt);
@@ -79,6 +88,7 @@ class ActuatorNode {
   double step_ = 0.01;              ///< servo and propeller integration step [s]
   double command_timeout_ = 0.5;    ///< [s] sim
   bool lockstep_ = false;
+  bool lockstep_environment_ = false;  ///< with lockstep_: wait for wind and current stamped t_k
   bool propellers_enabled_ = false;
   std::string world_frame_, base_frame_;
 
@@ -93,6 +103,10 @@ class ActuatorNode {
   ros::Time command_time_;          ///< when the last valid command arrived (node's clock)
   model::Vec3 wind_ned_ = model::Vec3::Zero();     ///< air velocity, world NED [m/s]
   model::Vec3 current_ned_ = model::Vec3::Zero();  ///< water velocity, world NED [m/s]
+  // lockstep_environment: odometry waiting for its wind and current, and those by stamp
+  std::deque<nav_msgs::Odometry::ConstPtr> pending_;
+  std::map<ros::Time, model::Vec3> wind_at_, current_at_;  ///< world NED [m/s]
+  unsigned long environment_missed_ = 0;  ///< odometry processed without its own wind or current
 
   // actuator state
   ActuatorTargets targets_;         ///< in force from the last odometry to the next
@@ -108,7 +122,7 @@ class ActuatorNode {
   unsigned long rejected_ = 0, saturated_ = 0;
   unsigned long odom_rejected_ = 0, wind_rejected_ = 0, current_rejected_ = 0;
   std::string last_problem_;
-  WarnThrottle warn_rejected_, warn_saturated_, warn_input_, warn_failsafe_;
+  WarnThrottle warn_rejected_, warn_saturated_, warn_input_, warn_failsafe_, warn_missed_;
 
   ros::Publisher wrench_pub_, state_pub_, joints_pub_, diag_pub_;
   std::vector<ros::Subscriber> subs_;

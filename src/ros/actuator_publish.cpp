@@ -84,6 +84,10 @@ void ActuatorNode::publishDiagnostics() {
   addValue(s, "odom rejected", std::to_string(odom_rejected_));
   addValue(s, "wind rejected", std::to_string(wind_rejected_));
   addValue(s, "current rejected", std::to_string(current_rejected_));
+  if (lockstep_ && lockstep_environment_) {
+    addValue(s, "odometry waiting for wind and current", std::to_string(pending_.size()));
+    addValue(s, "odometry without its wind or current", std::to_string(environment_missed_));
+  }
   addValue(s, "rudder angle [rad]", std::to_string(rudder_));
   addValue(s, "sail angle [rad]", std::to_string(sail_));
   addValue(s, "propellers", propellers_enabled_ ? "enabled" : "disabled");

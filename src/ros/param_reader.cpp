@@ -54,6 +54,17 @@ double ParamReader::number(const std::string& name, double fallback, double lo, 
   return value;
 }
 
+double ParamReader::value(const std::string& name, double fallback, const std::string& unit) {
+  double value = fallback;
+  XmlRpc::XmlRpcValue raw;
+  if (nh_.getParam(name, raw) && !asDouble(raw, &value)) {
+    problems_.add(key(name), xmlText(raw), "must be a number [" + unit + "]");
+    return fallback;
+  }
+  resolved_.push_back(name + " = " + formatNumber(value) + " [" + unit + "]");
+  return value;
+}
+
 int ParamReader::integer(const std::string& name, int fallback, int lo, int hi) {
   int value = fallback;
   XmlRpc::XmlRpcValue raw;

@@ -20,6 +20,9 @@ class ParamReader {
   /// \brief A number in [lo, hi] (lo excluded if lo_strict) [unit].
   double number(const std::string& name, double fallback, double lo, double hi,
                 const std::string& unit, bool lo_strict = false);
+  /// \brief A number of any value, NaN included [unit]: for values whose range the caller
+  /// checks itself (e.g. with a core validate()).
+  double value(const std::string& name, double fallback, const std::string& unit);
   int integer(const std::string& name, int fallback, int lo, int hi);
   bool boolean(const std::string& name, bool fallback);
   /// \brief A string; if `allowed` is non-empty it must be one of them.

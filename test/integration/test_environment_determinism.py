@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Determinism of the environment, as one ctest: two lockstep runs of the whole boat with the
+same seed, gusts and waves (Hs 0.3 m), one at real-time factor 1 and one as fast as possible.
+Asserts that wind, current and wave elevation are identical at every common stamp (to 1e-12),
+that they vary (gusts and waves are on), and that the odometry is identical too (the actuator
+node uses the wind and current of the odometry's own stamp in lockstep)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def run_record(rtf, out, duration):
+    cmd = ["rostest", "catamaran_sim", "environment_record.test", "rtf:=%s" % rtf, "out:=%s" % out,
+           "duration:=%s" % duration]
+    print("test_environment_determinism: " + " ".join(cmd), flush=True)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0 or not os.path.exists(out):
+        print(r.stdout[-6000:])
+        raise SystemExit("environment run at real_time_factor %s failed" % rtf)
+    return json.load(open(out))
+
+
+def flat(v):
+    return v if isinstance(v, list) else [v]
+
+
+def main():
+    duration = float(os.environ.get("ENVIRONMENT_DURATION", "5"))
+    tmp = tempfile.mkdtemp(prefix="environment_")
+    a = run_record("1", os.path.join(tmp, "rtf1.json"), duration)
+    b = run_record("0", os.path.join(tmp, "rtf0.json"), duration)
+    failures = []
+    for key in ("wind", "current", "elevation", "odom"):
+        common = sorted(set(a[key]) & set(b[key]), key=int)
+        if len(common) < 0.9 * duration / 0.01:
+            failures.append("%s: only %d common stamps" % (key, len(common)))
+        worst = 0.0
+        for s in common:
+            worst = max([worst] + [abs(x - y) for x, y in zip(flat(a[key][s]), flat(b[key][s]))])
+        values = {json.dumps(a[key][s]) for s in common}
+        print("test_environment_determinism: %s: %d common stamps, %d distinct values, max difference %.3g"
+              % (key, len(common), len(values), worst))
+        tol = 0.0 if key == "odom" else 1e-12
+        if worst > tol:
+            failures.append("%s differs by %.3g between the runs" % (key, worst))
+        if key in ("wind", "elevation") and len(values) < len(common) // 2:
+            failures.append("%s hardly varies: gusts or waves are not on" % key)
+    if failures:
+        print("FAILED: " + "; ".join(failures))
+        return 1
+    print("test_environment_determinism: passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
