@@ -33,6 +33,19 @@ class EnvironmentParams(unittest.TestCase):
         self.assertIn("/bad_env/current/speed = nan: must be in [0, 10] [m/s]", r.stdout)
         self.assertIn("/bad_env/wind/reference_height = 1000: must be in [0.5, 100] [m]", r.stdout)
 
+    def test_spectra_without_energy_and_breaking_seas(self):
+        r = run_node("no_energy", {"wind/gusts": "true", "wind/speed": "0.0"})
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("/no_energy/wind/gusts = true: the gust spectrum scales with the mean speed and has no energy",
+                      r.stdout)
+        r = run_node("no_energy_band", {"waves/significant_height": "0.5", "waves/peak_period": "3.0",
+                                        "waves/min_frequency_ratio": "0.95", "waves/max_frequency_ratio": "1.05"})
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("max_frequency_ratio = 0.95, 1.05: a band that holds >= 90 %", r.stdout)
+        r = run_node("breaking", {"waves/significant_height": "3.0", "waves/peak_period": "2.0"})
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("/breaking/waves/significant_height = 3: <= 0.416", r.stdout)
+
     def test_wrong_type_and_unknown_key(self):
         r = run_node("bad_env_keys", {"wind/gusts": "maybe", "waves/sped": "3.0", "waves/spectrum": "jonswop"})
         self.assertEqual(r.returncode, 2, r.stdout)
