@@ -32,6 +32,16 @@
   <arg name="y" default="0.0"/>
   <arg name="yaw" default="1.5707963267948966"/>
   <arg name="duration" default="0.0"/>
+  <arg name="autopilot" default="false" doc="true: the example autopilot_node sails `course` from the sensor topics"/>
+  <arg name="course" default="$(find catamaran_sim)/config/courses/triangle.yaml"
+       doc="the autopilot's marks (rosparam file: marks, mark_radius)"/>
+  <arg name="autopilot_exit_when_done" default="false" doc="true: the autopilot (required) ends the launch at the finish"/>
+  <arg name="control_period" default="0.1" doc="the autopilot's control period [s]"/>
+  <!-- With the autopilot in lockstep the actuator node waits for its cmd at every control tick,
+       and the dynamics node waits longer for the start-up of the chain sensors -> autopilot. -->
+  <arg name="lockstep_autopilot" value="$(eval arg('autopilot') and arg('lockstep'))"/>
+  <arg name="start_paused" default="false" doc="true: wait for ~pause false (a recorder's start gate)"/>
+  <arg name="end_linger" default="0.0" doc="wall seconds the dynamics node stays after `duration` [s]"/>
 
   <group ns="$(arg ns)">
     <node name="dynamics_node" pkg="catamaran_sim" type="dynamics_node" output="screen" required="true">
@@ -45,6 +55,9 @@
       <rosparam param="initial_position" subst_value="true">[$(arg x), $(arg y), 0.0]</rosparam>
       <rosparam param="initial_rpy" subst_value="true">[0.0, 0.0, $(arg yaw)]</rosparam>
       <param name="duration" value="$(arg duration)"/>
+      <param if="$(arg lockstep_autopilot)" name="lockstep_timeout" value="10.0"/>
+      <param name="start_paused" value="$(arg start_paused)"/>
+      <param name="end_linger" value="$(arg end_linger)"/>
     </node>
 
     <param name="robot_description"
@@ -54,6 +67,7 @@
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="lockstep_environment" value="$(arg lockstep_environment)"/>
+      <param if="$(arg lockstep_autopilot)" name="lockstep_command_period" value="$(arg control_period)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
     </node>
     <node if="$(arg environment)" name="environment_node" pkg="catamaran_sim" type="environment_node"
@@ -72,6 +86,15 @@
       <param if="$(eval arg('seed') != '')" name="wind/seed" value="$(arg seed)"/>
       <param if="$(eval arg('seed') != '')" name="current/seed" value="$(arg seed)"/>
       <param if="$(eval arg('seed') != '')" name="waves/seed" value="$(arg seed)"/>
+    </node>
+    <node if="$(arg autopilot)" name="autopilot_node" pkg="catamaran_sim" type="autopilot_node" output="screen"
+          required="$(arg autopilot_exit_when_done)">
+      <rosparam command="load" file="$(arg course)"/>
+      <param name="vessel" value="$(arg vessel)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="control_period" value="$(arg control_period)"/>
+      <param name="exit_when_done" value="$(arg autopilot_exit_when_done)"/>
+      <param name="frame_prefix" value="$(arg ns)/"/>
     </node>
     <!-- Without the actuator node, zero joint states keep the rudder and sail links in tf. -->
     <node unless="$(arg actuators)" name="joint_state_publisher" pkg="joint_state_publisher"

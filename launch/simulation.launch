@@ -27,6 +27,10 @@
   <arg name="y" default="0.0" doc="initial north position in world [m]"/>
   <arg name="yaw" default="1.5707963267948966" doc="initial ROS yaw [rad]; pi/2 = heading north"/>
   <arg name="duration" default="0.0" doc="stop after this much sim time [s]; 0 = run until shut down"/>
+  <arg name="autopilot" default="false" doc="true: the example autopilot sails `course` (needs the sensors)"/>
+  <arg name="course" default="$(find catamaran_sim)/config/courses/triangle.yaml"
+       doc="the autopilot's course (config/courses/*.yaml: marks, mark_radius)"/>
+  <arg name="autopilot_exit_when_done" default="false" doc="true: the launch ends when the autopilot has sailed the course"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -51,11 +55,22 @@
     <arg name="y" value="$(arg y)"/>
     <arg name="yaw" value="$(arg yaw)"/>
     <arg name="duration" value="$(arg duration)"/>
+    <arg name="autopilot" value="$(arg autopilot)"/>
+    <arg name="course" value="$(arg course)"/>
+    <arg name="autopilot_exit_when_done" value="$(arg autopilot_exit_when_done)"/>
+    <!-- Recording: the simulation starts once the recorder listens to every topic, and ends
+         a second after the last step, so that the bag holds every message from t = 0. -->
+    <arg name="start_paused" value="$(arg record)"/>
+    <arg name="end_linger" value="$(eval 1.0 if arg('record') else 0.0)"/>
   </include>
 
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz"
         args="-d $(find catamaran_sim)/config/rviz/catamaran.rviz -f world"/>
 
-  <node if="$(arg record)" name="record" pkg="rosbag" type="record"
-        args="-O $(arg bag) -e '/$(arg ns)/.*' /tf /tf_static /clock /diagnostics"/>
+  <!-- rosbag record on every topic of the namespace, /tf, /tf_static, /clock, /diagnostics,
+       started before the first step (scripts/record_run.py). -->
+  <node if="$(arg record)" name="record" pkg="catamaran_sim" type="record_run.py" output="screen">
+    <param name="bag" value="$(arg bag)"/>
+    <param name="namespace" value="/$(arg ns)"/>
+  </node>
 </launch>

@@ -40,6 +40,7 @@ bool DynamicsNode::readParams() {
   const double publish_rate = r.number("publish_rate", 100.0, 0.0, 1e6, "Hz", true);
   const double forces_rate = r.number("forces_rate", 20.0, 0.0, 1e6, "Hz", true);
   duration_ = r.number("duration", 0.0, 0.0, 1e9, "s");
+  end_linger_ = r.number("end_linger", 0.0, 0.0, 60.0, "s (wall)");
   const std::string prefix = r.text("frame_prefix", "");
   world_frame_ = r.text("world_frame", "world");
   world_ned_frame_ = r.text("world_ned_frame", "world_ned");
@@ -287,7 +288,15 @@ int DynamicsNode::run() {
     }
     ++k_;
   }
-  if (end_k && k_ >= end_k) publishState();  // the final state at t = duration
+  if (end_k && k_ >= end_k) {
+    publishState();  // the final state at t = duration
+    if (lockstep_) waitForLockstepInputs();  // and the other nodes' answers to it
+    // Stay a while so that subscribers (a bag recorder) receive the last messages before
+    // the launch shuts down with this required node.
+    for (const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(end_linger_);
+         ros::ok() && ros::WallTime::now() < until;)
+      queue_.callAvailable(ros::WallDuration(0.01));
+  }
   const double wall = (ros::WallTime::now() - start).toSec();
   long rss_kb = 0;
   if (FILE* f = std::fopen("/proc/self/status", "r")) {

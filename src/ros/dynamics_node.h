@@ -81,6 +81,7 @@ class DynamicsNode {
   int publish_every_ = 1;           ///< odom/tf/accel every N steps
   int forces_every_ = 5;            ///< forces every N steps
   double duration_ = 0.0;           ///< [s] sim; 0 = run until shut down
+  double end_linger_ = 0.0;  ///< wall time to keep serving after the end of `duration` [s]
   std::string world_frame_, world_ned_frame_, base_frame_, base_frd_frame_;
   model::Integrator integrator_ = model::Integrator::kRk4;
   model::Attitude attitude_ = model::Attitude::kQuaternion;
