@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-  std_srvs tf2 tf2_ros visualization_msgs dynamic_reconfigure)
+  std_srvs tf2 tf2_ros visualization_msgs dynamic_reconfigure rosbag_storage topic_tools)
 # catkin puts the devel space's Python folder on PYTHONPATH only if it exists when catkin is
 # configured; the message modules are generated into it later. Create it first, so that a
 # fresh build's rostests can import catamaran_sim.msg and .srv.
@@ -107,6 +107,10 @@ add_executable(actuator_node src/nodes/actuator_node.cpp)
 target_link_libraries(actuator_node catamaran_ros)
 add_executable(environment_node src/nodes/environment_node.cpp)
 target_link_libraries(environment_node catamaran_ros)
+# A recorder that loses no message of a faster-than-real-time run (scripts/record_run.py).
+add_executable(bag_recorder src/nodes/bag_recorder.cpp)
+target_include_directories(bag_recorder PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(bag_recorder ${catkin_LIBRARIES})
 
 # ---------------------------------------------------------------------------------------------
 # Command-line tools (no ROS master needed).
@@ -145,7 +149,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS simulate polar dynamics_node actuator_node environment_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS simulate polar dynamics_node actuator_node environment_node bag_recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -22,6 +22,8 @@
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>rosbag_storage</depend>
+  <depend>topic_tools</depend>
   <depend>diagnostic_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2</depend>

@@ -2,19 +2,19 @@
 """Records a whole simulation run to a bag, from t = 0 (simulation.launch, record:=true).
 
 The dynamics node starts paused. This node waits until the set of topics under ~namespace (and
-/tf, /tf_static, /clock, /diagnostics) has stopped changing, starts `rosbag record` on exactly
-those topics (a regex would wait for sim time to move before it looks for topics), waits until
-the recorder subscribes to each of them, then un-pauses the simulation (~pause_service,
-std_srvs/SetBool false; after its first steps it is paused again for 1.5 s while rosbag,
-which handles messages only once sim time is non-zero, catches up). On shutdown it stops the recorder with SIGINT, so the bag is closed
-whole. Exits 1 if the recorder does not come up within ~timeout wall seconds."""
+/tf, /tf_static, /clock, /diagnostics) has stopped changing, starts `bag_recorder` on exactly
+those topics (rosbag record would drop messages of a run faster than real time: it queues
+100 per topic and handles none before sim time is non-zero), waits until the recorder
+subscribes to each of them, then un-pauses the simulation (~pause_service, std_srvs/SetBool
+false). On shutdown it stops the recorder with SIGINT, so the bag is closed whole. Exits 1 if the recorder does not come up within ~timeout wall seconds."""
 import signal
 import subprocess
 import time
 
+from xmlrpc.client import ServerProxy
+
 import rosgraph
 import rospy
-from rosgraph_msgs.msg import Clock
 from std_srvs.srv import SetBool
 
 EXTRA = ("/tf", "/tf_static", "/clock", "/diagnostics")
@@ -47,7 +47,9 @@ def main():
         time.sleep(0.1)
     base = rospy.get_name().rsplit("/", 1)[-1] + "_bag"
     recorder = rospy.get_namespace() + base  # the full name, as the master lists it
-    proc = subprocess.Popen(["rosbag", "record", "-O", bag, "__name:=" + base] + topics)
+    rospy.set_param(recorder + "/topics", topics)
+    rospy.set_param(recorder + "/bag", bag)
+    proc = subprocess.Popen(["rosrun", "catamaran_sim", "bag_recorder", "__name:=" + base])
 
     def stop(*_):
         if proc.poll() is None:
@@ -61,23 +63,24 @@ def main():
         missing = [t for t in topics if t not in listened]
         if not missing:
             break
-        if time.monotonic() > deadline:
+        if proc.poll() is not None or time.monotonic() > deadline:
             stop()
             raise SystemExit("record_run: the recorder does not record %s" % ", ".join(missing))
         time.sleep(0.1)
-    # rosbag subscribes at once but handles messages only once sim time is valid (non-zero),
-    # and its subscriber queues hold 100 messages: let the simulation take its first steps,
-    # pause it while the recorder starts handling them, then let it run.
-    pause = rospy.ServiceProxy(service, SetBool)
-    started = []
-    clock_sub = rospy.Subscriber("/clock", Clock, lambda m: started.append(m.clock.to_sec() > 0))
-    pause(False)
-    while not any(started) and not rospy.is_shutdown() and time.monotonic() < deadline:
-        time.sleep(0.001)
-    pause(True)
-    clock_sub.unregister()
-    time.sleep(1.5)
-    pause(False)
+    # Subscribed is not yet connected: wait until the recorder has an inbound connection on
+    # every topic (its bus information, as `rosnode info` shows it).
+    api = ServerProxy(master.lookupNode(recorder))
+    while not rospy.is_shutdown():
+        _, _, bus = api.getBusInfo(rospy.get_name())
+        connected = {c[4] for c in bus if c[2] == "i" and (len(c) < 6 or c[5])}
+        missing = [t for t in topics if t not in connected]
+        if not missing:
+            break
+        if proc.poll() is not None or time.monotonic() > deadline:
+            stop()
+            raise SystemExit("record_run: the recorder is not connected to %s" % ", ".join(missing))
+        time.sleep(0.05)
+    rospy.ServiceProxy(service, SetBool)(False)
     rospy.loginfo("record_run: recording %d topics to %s; simulation started", len(topics), bag)
     rospy.spin()
     stop()

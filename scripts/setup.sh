@@ -20,7 +20,7 @@ PACKAGES=(
   liburdf-dev liburdfdom-tools ros-robot-state-publisher joint-state-publisher
   libdiagnostic-updater-dev libnodeletlib-dev libnodeletlib-tools libnodelet-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
-  libgeographiclib-dev libmessage-filters-dev libstd-srvs-dev
+  libgeographiclib-dev libmessage-filters-dev libstd-srvs-dev librosbag-storage-dev libtopic-tools-dev
   python3-std-srvs python3-diagnostic-msgs
 )
 GUI_PACKAGES=(rviz xvfb xauth mesa-utils imagemagick)

@@ -54,6 +54,11 @@ add_test(NAME environment_deterministic_at_any_rtf
   COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_environment_determinism.py)
 set_tests_properties(environment_deterministic_at_any_rtf PROPERTIES TIMEOUT 300)
 
+# A recorded lockstep run holds every message, and plot_run.py draws it.
+add_test(NAME bag_holds_every_message
+  COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_bag_record.py)
+set_tests_properties(bag_holds_every_message PROPERTIES TIMEOUT 600)
+
 # Sailing: foils, rudders, heel, the velocity polar.
 core_gtest(test_foil unit/test_foil.cpp unit/test_support.cpp)
 core_gtest(test_sailing unit/test_sailing.cpp unit/test_support.cpp)

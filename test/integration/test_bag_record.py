@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""A recorded run holds every message (one ctest): simulation.launch with record:=true,
+lockstep, as fast as possible, gusts and waves, for DURATION s of sim time. In lockstep every
+answering node publishes exactly once per odometry message, so the bag must hold, per topic:
+odom, clock and each answer to it: DURATION / step + 1; forces: at its rate; sensors (if
+running) at theirs. Also checks that the odometry stamps are t_k = k h without a gap, and
+that scripts/plot_run.py runs on the bag and writes its two PNGs."""
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+
+import rosbag
+
+STEP = 0.01  # [s] the launch's default step
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def main():
+    duration = float(os.environ.get("BAG_DURATION", "20"))
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    tmp = tempfile.mkdtemp(prefix="bag_record_")
+    bag_path = os.path.join(tmp, "run.bag")
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)
+    cmd = ["roslaunch", "-p", str(port), "catamaran_sim", "simulation.launch", "record:=true",
+           "bag:=" + bag_path, "lockstep:=true", "real_time_factor:=0", "duration:=%g" % duration,
+           "environment_file:=" + os.path.join(root, "config", "environment", "breeze.yaml")]
+    print("test_bag_record: " + " ".join(cmd), flush=True)
+    r = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
+    if not os.path.exists(bag_path):
+        print(r.stdout[-6000:])
+        print("FAILED: no bag written")
+        return 1
+    counts, odom_stamps = {}, []
+    with rosbag.Bag(bag_path) as bag:
+        for topic, m, _ in bag.read_messages():
+            counts[topic] = counts.get(topic, 0) + 1
+            if topic == "/catamaran/odom":
+                odom_stamps.append(m.header.stamp.to_nsec())
+    steps = int(round(duration / STEP)) + 1
+    failures = []
+    every_step = ["/catamaran/odom", "/clock", "/catamaran/actuator_wrench", "/catamaran/actuator_state",
+                  "/catamaran/disturbance_wrench", "/catamaran/current", "/catamaran/wind", "/catamaran/waves",
+                  "/catamaran/accel"]
+    for t in every_step:
+        print("test_bag_record: %-32s %6d messages (expected %d)" % (t, counts.get(t, 0), steps))
+        if counts.get(t, 0) != steps:
+            failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), steps))
+    # forces at forces_rate 20 Hz: every 5th step.
+    expected_forces = int(round(duration * 20)) + 1
+    print("test_bag_record: %-32s %6d messages (expected %d)" % ("/catamaran/forces", counts.get("/catamaran/forces", 0),
+                                                               expected_forces))
+    if counts.get("/catamaran/forces", 0) != expected_forces:
+        failures.append("/catamaran/forces: %d, expected %d" % (counts.get("/catamaran/forces", 0), expected_forces))
+    want = [int(round(k * STEP * 1e9)) for k in range(steps)]
+    if sorted(odom_stamps) != want:
+        failures.append("odometry stamps are not t_k = k h for k = 0..%d" % (steps - 1))
+    print("test_bag_record: %d topics, %d messages in all" % (len(counts), sum(counts.values())))
+    p = subprocess.run([sys.executable, os.path.join(root, "scripts", "plot_run.py"), bag_path],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    pngs = [line for line in p.stdout.split() if line.endswith(".png")]
+    if p.returncode != 0 or len(pngs) != 2 or not all(os.path.getsize(f) > 10000 for f in pngs):
+        failures.append("plot_run.py failed: " + p.stdout[-2000:])
+    else:
+        print("test_bag_record: plot_run.py wrote " + ", ".join(pngs))
+    if failures:
+        print("FAILED: " + "; ".join(failures))
+        return 1
+    print("test_bag_record: passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
