@@ -62,7 +62,10 @@ add_library(catamaran_core STATIC
   src/model/wave_field.cpp
   src/model/hull_windage.cpp
   src/model/environment.cpp
-  src/model/fast_trig.cpp)
+  src/model/autopilot.cpp
+  src/model/autopilot_guidance.cpp
+  src/model/fast_trig.cpp
+  src/model/sensor_noise.cpp)
 add_dependencies(catamaran_core check_core_free_of_ros)
 # errno is never read: let the compiler inline sqrt and friends (IEEE results unchanged).
 # No fused multiply-add contraction either: the AVX2 clones of fast_trig.cpp then round like
@@ -107,10 +110,23 @@ add_executable(actuator_node src/nodes/actuator_node.cpp)
 target_link_libraries(actuator_node catamaran_ros)
 add_executable(environment_node src/nodes/environment_node.cpp)
 target_link_libraries(environment_node catamaran_ros)
+# sensor_node: the only user of GeographicLib (libgeographiclib-dev), for the GNSS fix.
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp)
+find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic)
+if(NOT GEOGRAPHICLIB_INCLUDE_DIR OR NOT GEOGRAPHICLIB_LIBRARY)
+  message(FATAL_ERROR "GeographicLib not found: apt-get install libgeographiclib-dev (scripts/setup.sh)")
+endif()
+add_executable(sensor_node src/nodes/sensor_node.cpp src/ros/sensor_node.cpp src/ros/sensor_publish.cpp)
+target_include_directories(sensor_node PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(sensor_node catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
 # A recorder that loses no message of a faster-than-real-time run (scripts/record_run.py).
 add_executable(bag_recorder src/nodes/bag_recorder.cpp)
 target_include_directories(bag_recorder PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(bag_recorder ${catkin_LIBRARIES})
+# The example autopilot (sensor topics in, cmd out); GeographicLib (above) for the GPS datum.
+add_executable(autopilot_node src/nodes/autopilot_node.cpp src/ros/autopilot_node.cpp src/ros/autopilot_control.cpp)
+target_include_directories(autopilot_node PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(autopilot_node catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
 
 # ---------------------------------------------------------------------------------------------
 # Command-line tools (no ROS master needed).
@@ -149,7 +165,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS simulate polar dynamics_node actuator_node environment_node bag_recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS simulate polar dynamics_node actuator_node environment_node autopilot_node sensor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -32,6 +32,7 @@
   <arg name="y" default="0.0"/>
   <arg name="yaw" default="1.5707963267948966"/>
   <arg name="duration" default="0.0"/>
+  <arg name="sensors" default="true" doc="false: no sensor_node (imu, gps/fix, gps/vel, wind_sensor)"/>
   <arg name="autopilot" default="false" doc="true: the example autopilot_node sails `course` from the sensor topics"/>
   <arg name="course" default="$(find catamaran_sim)/config/courses/triangle.yaml"
        doc="the autopilot's marks (rosparam file: marks, mark_radius)"/>
@@ -95,6 +96,14 @@
       <param name="control_period" value="$(arg control_period)"/>
       <param name="exit_when_done" value="$(arg autopilot_exit_when_done)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
+    </node>
+    <!-- IMU, GNSS and masthead anemometer from the truth; in lockstep each odometry waits for
+         the accel (and, with the environment, the wind) of its stamp. -->
+    <node if="$(arg sensors)" name="sensor_node" pkg="catamaran_sim" type="sensor_node" output="screen">
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="lockstep_wind" value="$(arg lockstep_environment)"/>
+      <param name="frame_prefix" value="$(arg ns)/"/>
+      <param if="$(eval arg('seed') != '')" name="seed" value="$(arg seed)"/>
     </node>
     <!-- Without the actuator node, zero joint states keep the rudder and sail links in tf. -->
     <node unless="$(arg actuators)" name="joint_state_publisher" pkg="joint_state_publisher"

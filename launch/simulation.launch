@@ -11,6 +11,7 @@
   <arg name="lockstep_inputs" default="" doc="YAML list among actuator_wrench, disturbance_wrench, current; '' = those of the running nodes"/>
   <arg name="actuators" default="true" doc="false: no actuator_node (another node publishes actuator_wrench)"/>
   <arg name="environment" default="true" doc="false: no environment_node"/>
+  <arg name="sensors" default="true" doc="false: no sensor_node (imu, gps/fix, gps/vel, wind_sensor)"/>
   <arg name="environment_file" default="$(find catamaran_sim)/config/environment/calm.yaml"
        doc="wind, current and waves (config/environment/*.yaml), as a scenario's environment: block"/>
   <arg name="wind_speed" default="" doc="[m/s]; '' = the environment file's"/>
@@ -42,6 +43,7 @@
     <arg name="lockstep_inputs" value="$(arg lockstep_inputs)"/>
     <arg name="actuators" value="$(arg actuators)"/>
     <arg name="environment" value="$(arg environment)"/>
+    <arg name="sensors" value="$(arg sensors)"/>
     <arg name="environment_file" value="$(arg environment_file)"/>
     <arg name="wind_speed" value="$(arg wind_speed)"/>
     <arg name="wind_direction_from_deg" value="$(arg wind_direction_from_deg)"/>

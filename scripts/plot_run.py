@@ -38,9 +38,9 @@ def read(bag_path, ns):
     topics = {ns + "/odom": "odom", ns + "/actuator_state": "state", ns + "/forces": "forces",
               ns + "/wind": "wind", ns + "/autopilot/heading_setpoint": "setpoint"}
     with rosbag.Bag(bag_path) as bag:
-        for topic, m, _ in bag.read_messages(topics=list(topics)):
+        for topic, m, t in bag.read_messages(topics=list(topics)):
             kind = topics[topic]
-            stamp = m.header.stamp.to_sec() if hasattr(m, "header") else None
+            stamp = m.header.stamp.to_sec() if hasattr(m, "header") else t.to_sec()  # else the time recorded
             d[kind].append((stamp, m))
     return d
 
@@ -111,9 +111,8 @@ def main():
     ax[0, 0].set_ylabel("speed over ground [m/s]")
     ax[0, 1].plot(t, heading, label="heading")
     if d["setpoint"]:
-        ax[0, 1].plot([s for s, _ in d["setpoint"]], [compass_deg(m.data) if abs(m.data) <= 2 * math.pi + 1e-9
-                                                      else m.data for _, m in d["setpoint"]],
-                      "--", label="set point")
+        ax[0, 1].plot([s for s, _ in d["setpoint"]], [compass_deg(m.data) for _, m in d["setpoint"]],
+                      ".", markersize=1.5, label="set point")
     ax[0, 1].set_ylabel("compass heading [deg]")
     ax[0, 1].legend(loc="best")
     ax[1, 0].plot(t, heel)

@@ -5,7 +5,8 @@ The dynamics node starts paused. This node waits until the set of topics under ~
 /tf, /tf_static, /clock, /diagnostics) has stopped changing, starts `bag_recorder` on exactly
 those topics (rosbag record would drop messages of a run faster than real time: it queues
 100 per topic and handles none before sim time is non-zero), waits until the recorder
-subscribes to each of them, then un-pauses the simulation (~pause_service, std_srvs/SetBool
+subscribes to each of them and every node of the run is connected to its inputs, then
+un-pauses the simulation (~pause_service, std_srvs/SetBool
 false). On shutdown it stops the recorder with SIGINT, so the bag is closed whole. Exits 1 if the recorder does not come up within ~timeout wall seconds."""
 import signal
 import subprocess
@@ -23,6 +24,28 @@ EXTRA = ("/tf", "/tf_static", "/clock", "/diagnostics")
 def state(master):
     publishers, subscribers, _ = master.getSystemState()
     return publishers, subscribers
+
+
+def unconnected(master, namespace, caller):
+    """(node, topic) pairs of the graph not wired yet: every subscriber of a published topic of
+    the namespace (or /tf, /clock, ...) must have an inbound connection on it."""
+    pubs, subs = state(master)
+    published = {t for t, nodes in pubs if nodes and (t.startswith(namespace + "/") or t in EXTRA)}
+    wanted = {}
+    for topic, nodes in subs:
+        if topic in published:
+            for node in nodes:
+                wanted.setdefault(node, set()).add(topic)
+    missing = []
+    for node, topics in wanted.items():
+        try:
+            _, _, bus = ServerProxy(master.lookupNode(node)).getBusInfo(caller)
+        except Exception:  # a node going away or not answering yet
+            missing += [(node, t) for t in topics]
+            continue
+        connected = {c[4] for c in bus if c[2] == "i" and (len(c) < 6 or c[5])}
+        missing += [(node, t) for t in sorted(topics - connected)]
+    return missing
 
 
 def main():
@@ -67,18 +90,16 @@ def main():
             stop()
             raise SystemExit("record_run: the recorder does not record %s" % ", ".join(missing))
         time.sleep(0.1)
-    # Subscribed is not yet connected: wait until the recorder has an inbound connection on
-    # every topic (its bus information, as `rosnode info` shows it).
-    api = ServerProxy(master.lookupNode(recorder))
+    # Subscribed is not yet connected: wait until every subscriber of the run, the recorder
+    # among them, has an inbound connection on each topic it takes (its bus information, as
+    # `rosnode info` shows it), so that no node misses the first messages either.
     while not rospy.is_shutdown():
-        _, _, bus = api.getBusInfo(rospy.get_name())
-        connected = {c[4] for c in bus if c[2] == "i" and (len(c) < 6 or c[5])}
-        missing = [t for t in topics if t not in connected]
+        missing = unconnected(master, namespace, rospy.get_name())
         if not missing:
             break
         if proc.poll() is not None or time.monotonic() > deadline:
             stop()
-            raise SystemExit("record_run: the recorder is not connected to %s" % ", ".join(missing))
+            raise SystemExit("record_run: not connected: %s" % ", ".join("%s <- %s" % m for m in missing[:10]))
         time.sleep(0.05)
     rospy.ServiceProxy(service, SetBool)(False)
     rospy.loginfo("record_run: recording %d topics to %s; simulation started", len(topics), bag)

@@ -20,6 +20,7 @@ core_gtest(test_simulate unit/test_simulate.cpp unit/test_support.cpp)
 core_gtest(test_hull_resistance unit/test_hull_resistance.cpp)
 core_gtest(test_environment_fields unit/test_environment_fields.cpp unit/test_support.cpp)
 core_gtest(test_environment_sim unit/test_environment_sim.cpp unit/test_support.cpp)
+core_gtest(test_sensor_noise unit/test_sensor_noise.cpp)
 add_dependencies(test_simulate simulate)
 
 # The core must stay free of ROS: the include check passes on the tree and fails on a core
@@ -42,8 +43,8 @@ find_package(rostest REQUIRED)
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(${PROJECT_SOURCE_DIR}/launch)
 foreach(t topics frames reset_pause bad_input bad_params two_boats actuator_failsafe
-    environment environment_params)
-  add_rostest(integration/${t}.test DEPENDENCIES dynamics_node actuator_node environment_node simulate)
+    environment environment_params sensors)
+  add_rostest(integration/${t}.test DEPENDENCIES dynamics_node actuator_node environment_node sensor_node simulate)
 endforeach()
 # Several whole lockstep runs compared with each other and with `simulate`.
 add_test(NAME lockstep_runs_identical_and_match_simulate
@@ -59,9 +60,19 @@ add_test(NAME bag_holds_every_message
   COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_bag_record.py)
 set_tests_properties(bag_holds_every_message PROPERTIES TIMEOUT 600)
 
+# The example autopilot: the default course (with a tack), a heading step; lockstep with it.
+foreach(t autopilot autopilot_heading_step example_autopilot)
+  add_rostest(integration/${t}.test DEPENDENCIES dynamics_node actuator_node environment_node sensor_node autopilot_node)
+endforeach()
+add_test(NAME autopilot_lockstep_identical_at_any_rtf
+  COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_autopilot_lockstep.py)
+set_tests_properties(autopilot_lockstep_identical_at_any_rtf PROPERTIES TIMEOUT 300)
+
 # Sailing: foils, rudders, heel, the velocity polar.
 core_gtest(test_foil unit/test_foil.cpp unit/test_support.cpp)
 core_gtest(test_sailing unit/test_sailing.cpp unit/test_support.cpp)
+# The example autopilot's core: heading controller and tacking logic.
+core_gtest(test_autopilot unit/test_autopilot.cpp)
 
 # The URDF parses and has its parts and joints.
 add_test(NAME check_urdf COMMAND ${PROJECT_SOURCE_DIR}/test/integration/check_urdf.sh)

@@ -54,6 +54,8 @@ bool ActuatorNode::readParams() {
   command_timeout_ = r.number("command_timeout", 0.5, 0.0, 3600.0, "s", true);
   lockstep_ = r.boolean("lockstep", false);
   lockstep_environment_ = r.boolean("lockstep_environment", false);
+  const double command_period = r.number("lockstep_command_period", 0.0, 0.0, 3600.0, "s");
+  command_period_ns_ = std::llround(command_period * 1e9);
   propellers_enabled_ = r.boolean("propellers_enabled", false);
   const std::string prefix = r.text("frame_prefix", "");
   world_frame_ = r.text("world_frame", "world");
@@ -137,6 +139,19 @@ void ActuatorNode::rejectInput(unsigned long& count, const std::string& what, co
 }
 
 void ActuatorNode::onCommand(const catamaran_sim::ActuatorCommand::ConstPtr& msg) {
+  ActuatorTargets c;
+  const bool valid = checkCommand(*msg, &c);
+  if (lockstep_ && command_period_ns_ > 0) {
+    // Takes effect at the odometry of its stamp (processPending), whatever the arrival time.
+    command_at_[msg->header.stamp] = {valid, c};
+    if (command_at_.size() > kMaxBuffered) command_at_.erase(command_at_.begin());
+    return processPending();
+  }
+  if (valid) applyCommand(c);
+}
+
+bool ActuatorNode::checkCommand(const catamaran_sim::ActuatorCommand& m, ActuatorTargets* out) {
+  const catamaran_sim::ActuatorCommand* msg = &m;
   const double v[] = {msg->rudder_angle, msg->sail_angle, msg->propeller_speed[0], msg->propeller_speed[1]};
   const char* field[] = {"rudder_angle", "sail_angle", "propeller_speed[0]", "propeller_speed[1]"};
   for (int i = 0; i < 4; ++i) {
@@ -145,7 +160,7 @@ void ActuatorNode::onCommand(const catamaran_sim::ActuatorCommand::ConstPtr& msg
     last_problem_ = std::string("cmd: ") + field[i] + " = " + formatNumber(v[i]) + "; holding the last valid command";
     if (warn_rejected_.due())
       ROS_WARN("%s: rejected a command (%lu so far): %s", name_.c_str(), rejected_, last_problem_.c_str());
-    return;
+    return false;
   }
   const model::VesselParams& vp = model_->params();
   ActuatorTargets c;
@@ -177,6 +192,11 @@ void ActuatorNode::onCommand(const catamaran_sim::ActuatorCommand::ConstPtr& msg
     if (warn_saturated_.due())
       ROS_WARN("%s: saturated a command (%lu so far): %s", name_.c_str(), saturated_, why.c_str());
   }
+  *out = c;
+  return true;
+}
+
+void ActuatorNode::applyCommand(const ActuatorTargets& c) {
   command_ = c;
   have_command_ = true;
   if (!have_odom_) {
@@ -209,11 +229,33 @@ void ActuatorNode::onFluid(bool water, const geometry_msgs::Vector3Stamped::Cons
   (water ? current_ned_ : wind_ned_) = ned;
 }
 
+bool ActuatorNode::isCommandTick(const ros::Time& t) const {
+  return command_period_ns_ > 0 && static_cast<int64_t>(t.toNSec()) % command_period_ns_ == 0;
+}
+
 void ActuatorNode::processPending() {
   while (!pending_.empty()) {
     const ros::Time t = pending_.front()->header.stamp;
+    if (isCommandTick(t) && command_at_.find(t) == command_at_.end()) {
+      // Wait for the command of this tick, unless a later one has arrived (this one skipped).
+      if (command_at_.empty() || command_at_.rbegin()->first < t) return;
+      ++command_missed_;
+      last_problem_ = "lockstep: no cmd stamped " + std::to_string(t.toSec()) + " s";
+      if (warn_missed_.due())
+        ROS_WARN("%s: %s; holding the last one (%lu so far)", name_.c_str(), last_problem_.c_str(), command_missed_);
+    }
+    // Every buffered command up to t takes effect now, in stamp order (the newest wins).
+    auto first = have_applied_ ? command_at_.upper_bound(command_applied_) : command_at_.begin();
+    for (auto it = first; it != command_at_.end() && it->first <= t; ++it) {
+      command_applied_ = it->first;
+      have_applied_ = true;
+      if (!it->second.first) continue;  // rejected: the last valid command holds
+      command_ = it->second.second;
+      have_command_ = true;
+      command_pending_ = true;  // its time is this odometry's (processOdom)
+    }
     const auto w = wind_at_.find(t), c = current_at_.find(t);
-    if (w == wind_at_.end() || c == current_at_.end()) {
+    if (lockstep_environment_ && (w == wind_at_.end() || c == current_at_.end())) {
       // Wait, unless the environment has answered a later stamp already and so skipped this one.
       const bool skipped = !wind_at_.empty() && wind_at_.rbegin()->first > t && !current_at_.empty() &&
                            current_at_.rbegin()->first > t;
@@ -232,6 +274,7 @@ void ActuatorNode::processPending() {
     // Keep the entries of stamp t: a lockstep re-send at start-up repeats that odometry.
     wind_at_.erase(wind_at_.begin(), wind_at_.lower_bound(t));
     current_at_.erase(current_at_.begin(), current_at_.lower_bound(t));
+    command_at_.erase(command_at_.begin(), command_at_.lower_bound(t));
   }
 }
 
@@ -251,7 +294,7 @@ void ActuatorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     return rejectInput(odom_rejected_, "odom", "frame_id '" + frame + "' is not '" + world_frame_ + "'");
   if (!child.empty() && child != base_frame_)
     return rejectInput(odom_rejected_, "odom", "child_frame_id '" + child + "' is not '" + base_frame_ + "'");
-  if (!(lockstep_ && lockstep_environment_)) return processOdom(*msg);
+  if (!lockstepBuffered()) return processOdom(*msg);
   pending_.push_back(msg);
   if (pending_.size() > kMaxBuffered) {
     pending_.pop_front();

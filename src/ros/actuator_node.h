@@ -8,6 +8,9 @@
 /// time puts the actuators into a failsafe (rudders centred, wing feathered, propellers off).
 /// With ~lockstep and ~lockstep_environment, the odometry of stamp t_k is processed only once
 /// the wind and the current stamped t_k have arrived, so that a lockstep run is deterministic.
+/// With ~lockstep and ~lockstep_command_period P > 0 (an autopilot in the loop), an odometry
+/// stamped a multiple of P is processed only once a cmd stamped the same has arrived; buffered
+/// commands take effect at the first odometry at or after their stamp.
 #pragma once
 
 #include <ros/ros.h>
@@ -62,6 +65,13 @@ class ActuatorNode {
   bool readParams();
   void setupRos();
   void onCommand(const catamaran_sim::ActuatorCommand::ConstPtr& msg);
+  /// \brief Checks and saturates a command; false (counted and warned) if it is rejected.
+  bool checkCommand(const catamaran_sim::ActuatorCommand& msg, ActuatorTargets* c);
+  /// \brief Makes `c` the command in force, received at (odometry) time `t`.
+  void applyCommand(const ActuatorTargets& c);
+  /// \brief True if stamp t is a multiple of ~lockstep_command_period (within 1 ns).
+  bool isCommandTick(const ros::Time& t) const;
+  bool lockstepBuffered() const { return lockstep_ && (lockstep_environment_ || command_period_ns_ > 0); }
   void onFluid(bool water, const geometry_msgs::Vector3Stamped::ConstPtr& msg);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   /// \brief Advances the actuators to a (valid) odometry message and answers it.
@@ -89,6 +99,7 @@ class ActuatorNode {
   double command_timeout_ = 0.5;    ///< [s] sim
   bool lockstep_ = false;
   bool lockstep_environment_ = false;  ///< with lockstep_: wait for wind and current stamped t_k
+  int64_t command_period_ns_ = 0;    ///< with lockstep_: wait for the cmd at multiples of this [ns]
   bool propellers_enabled_ = false;
   std::string world_frame_, base_frame_;
 
@@ -107,6 +118,11 @@ class ActuatorNode {
   std::deque<nav_msgs::Odometry::ConstPtr> pending_;
   std::map<ros::Time, model::Vec3> wind_at_, current_at_;  ///< world NED [m/s]
   unsigned long environment_missed_ = 0;  ///< odometry processed without its own wind or current
+  /// lockstep_command_period: commands by stamp (false: rejected, the last valid one holds)
+  std::map<ros::Time, std::pair<bool, ActuatorTargets>> command_at_;
+  ros::Time command_applied_;         ///< stamp of the newest buffered command taken into force
+  bool have_applied_ = false;
+  unsigned long command_missed_ = 0;  ///< command ticks processed without their own cmd
 
   // actuator state
   ActuatorTargets targets_;         ///< in force from the last odometry to the next

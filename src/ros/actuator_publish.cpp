@@ -88,6 +88,10 @@ void ActuatorNode::publishDiagnostics() {
     addValue(s, "odometry waiting for wind and current", std::to_string(pending_.size()));
     addValue(s, "odometry without its wind or current", std::to_string(environment_missed_));
   }
+  if (lockstep_ && command_period_ns_ > 0) {
+    addValue(s, "odometry waiting (lockstep)", std::to_string(pending_.size()));
+    addValue(s, "command ticks without their cmd", std::to_string(command_missed_));
+  }
   addValue(s, "rudder angle [rad]", std::to_string(rudder_));
   addValue(s, "sail angle [rad]", std::to_string(sail_));
   addValue(s, "propellers", propellers_enabled_ ? "enabled" : "disabled");

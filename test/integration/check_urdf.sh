@@ -27,6 +27,8 @@ need() {  # need DESCRIPTION EXTENDED-REGEX [COUNT]
 }
 need "link boat1/base_link" '<link name="boat1/base_link"'
 need "link boat1/imu_link" '<link name="boat1/imu_link"'
+need "link boat1/gps_link" '<link name="boat1/gps_link"'
+need "link boat1/wind_sensor_link" '<link name="boat1/wind_sensor_link"'
 need "revolute rudder_port_joint" '<joint name="rudder_port_joint" type="revolute"'
 need "revolute rudder_starboard_joint" '<joint name="rudder_starboard_joint" type="revolute"'
 need "revolute sail_joint" '<joint name="sail_joint" type="revolute"'

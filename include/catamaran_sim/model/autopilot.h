@@ -1,0 +1,93 @@
+/// \file autopilot.h
+/// \brief The example autopilot's control laws, free of ROS (DESIGN.md §3 `autopilot_node`):
+/// a heading-hold PID on the rudder with gyro rate damping and anti-windup, a first-order
+/// low-pass filter, and the wing trim that holds an angle of attack on the leeward side.
+/// Angles follow the ROS interfaces (REP 103): yaw in world ENU, counter-clockwise from east;
+/// yaw rate and wind angles in base_link FLU, counter-clockwise seen from above; foil joint
+/// angles as ActuatorCommand (positive: trailing edge to starboard).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace catamaran_sim {
+namespace model {
+
+/// \brief An angle wrapped to (-pi, pi] [rad].
+double wrapAngle(double a);
+
+/// \brief Gains and limits of the heading controller.
+struct HeadingControlParams {
+  double kp = 1.5;              ///< rudder per heading error [rad/rad]
+  double ki = 0.05;             ///< rudder per integrated error [rad/(rad s)]
+  double kd = 2.0;              ///< rudder per yaw rate (gyro) [rad/(rad/s)]
+  double integral_limit = 0.2;  ///< |ki * integral| at most this [rad] of rudder
+  double rudder_limit = 0.6;    ///< servo travel, symmetric [rad]
+  double astern_speed = -0.05;  ///< below this surge speed the boat moves astern and the
+                                ///< rudder acts the other way: the command is mirrored [m/s]
+};
+
+/// \brief Heading hold: e = wrap(yaw_setpoint - yaw), u = kp e + ki ∫e dt - kd r; the rudder
+/// is -u (a positive rudder turns the boat clockwise, a negative yaw rate), saturated at
+/// rudder_limit. The integrator is frozen while the output saturates in the direction of the
+/// error (conditional integration) and clamped to integral_limit. Moving astern (surge below
+/// astern_speed, e.g. drifting back out of irons) the rudder turns the boat the other way, so
+/// its command is mirrored.
+class HeadingController {
+ public:
+  explicit HeadingController(const HeadingControlParams& p = HeadingControlParams()) : p_(p) {}
+  /// \param yaw_setpoint, yaw ROS yaw [rad]; \param yaw_rate CCW [rad/s]; \param dt [s] >= 0
+  /// \param surge speed along the heading [m/s] (from GPS velocity and heading)
+  /// \return rudder angle [rad] in [-rudder_limit, rudder_limit]
+  double update(double yaw_setpoint, double yaw, double yaw_rate, double dt, double surge = 1.0);
+  void reset() { integral_ = 0.0; }
+  double integral() const { return integral_; }  ///< [rad s]
+  const HeadingControlParams& params() const { return p_; }
+
+ private:
+  HeadingControlParams p_;
+  double integral_ = 0.0;
+};
+
+/// \brief First-order low-pass of a 2-vector, y += (x - y) (1 - exp(-dt / tau)); the first
+/// sample initialises it. tau = 0: no filtering.
+class LowPass2 {
+ public:
+  explicit LowPass2(double time_constant = 0.0) : tau_(time_constant) {}
+  const Eigen::Vector2d& update(const Eigen::Vector2d& x, double dt);
+  const Eigen::Vector2d& value() const { return y_; }
+  bool initialised() const { return init_; }
+
+ private:
+  double tau_;
+  bool init_ = false;
+  Eigen::Vector2d y_ = Eigen::Vector2d::Zero();
+};
+
+/// \brief Wing trim parameters.
+struct SailTrimParams {
+  double target_angle_of_attack = 0.15;  ///< [rad] below the section's stall (NACA 0015: 0.19)
+  double luff_angle = 0.35;    ///< |apparent wind angle| below which the wing feathers [rad]
+  double side_hysteresis = 0.15;  ///< the wind must cross the stern by this much before the
+                                  ///< wing changes side (gybe) [rad]
+  double min_angle = -M_PI, max_angle = M_PI;  ///< servo travel [rad]
+};
+
+/// \brief The wing's joint angle for an apparent wind that comes FROM `awa` (base_link, CCW
+/// from the bow, (-pi, pi]). The leading edge then points at delta CCW from the bow and the
+/// angle of attack is awa - delta: delta = awa - side * target, side = +1 with the wind on the
+/// port side. Head to wind (|awa| < luff_angle) the wing feathers (delta = awa), so a tack
+/// changes the side. Downwind the side is kept until the wind has crossed the stern by
+/// side_hysteresis (no flapping of the wing from one side to the other on a dead run).
+class SailTrimmer {
+ public:
+  explicit SailTrimmer(const SailTrimParams& p = SailTrimParams()) : p_(p) {}
+  double update(double awa);
+  int side() const { return side_; }  ///< +1 wind on the port side, -1 starboard, 0 not yet
+
+ private:
+  SailTrimParams p_;
+  int side_ = 0;
+};
+
+}  // namespace model
+}  // namespace catamaran_sim

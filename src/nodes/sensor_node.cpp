@@ -1,0 +1,12 @@
+// sensor_node: see src/ros/sensor_node.h and the README's node reference.
+#include <ros/ros.h>
+
+#include "../ros/sensor_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sensor_node");
+  ros::NodeHandle nh, pnh("~");
+  catamaran_sim::ros_glue::SensorNode node(nh, pnh);
+  if (!node.init()) return 2;  // every problem was logged with ROS_FATAL
+  return node.run();
+}

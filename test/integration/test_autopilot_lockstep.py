@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""Lockstep with the autopilot in the loop, as one ctest: two lockstep runs of the default
+course (sensors, autopilot, actuators, environment), one at real-time factor 1 for the first
+AUTOPILOT_LOCKSTEP_DURATION (40) s of sim time and one as fast as possible for the same span.
+Asserts that the odometry is identical (bit for bit) at every common stamp, and that the boat
+moved (the autopilot steered it)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def run_record(rtf, out, duration):
+    cmd = ["rostest", "catamaran_sim", "autopilot.test", "mode:=record", "rtf:=%s" % rtf, "out:=%s" % out,
+           "duration:=%s" % duration]
+    print("test_autopilot_lockstep: " + " ".join(cmd), flush=True)
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0 or not os.path.exists(out):
+        print(r.stdout[-6000:])
+        raise SystemExit("autopilot run at real_time_factor %s failed" % rtf)
+    return json.load(open(out))
+
+
+def main():
+    duration = float(os.environ.get("AUTOPILOT_LOCKSTEP_DURATION", "40"))
+    tmp = tempfile.mkdtemp(prefix="autopilot_lockstep_")
+    a = run_record("1", os.path.join(tmp, "rtf1.json"), duration)
+    b = run_record("0", os.path.join(tmp, "rtf0.json"), duration)
+    common = sorted(set(a) & set(b), key=int)
+    differ = [s for s in common if a[s] != b[s]]
+    last = a[common[-1]]
+    moved = (last[0] ** 2 + last[1] ** 2) ** 0.5
+    print("test_autopilot_lockstep: %d common stamps over %.0f s, %d differ; the boat moved %.2f m"
+          % (len(common), duration, len(differ), moved))
+    failures = []
+    if len(common) < duration / 0.01:
+        failures.append("only %d common stamps" % len(common))
+    if differ:
+        failures.append("odometry differs from t = %.2f s" % (int(differ[0]) * 1e-9))
+    if moved < 1.0:
+        failures.append("the boat hardly moved")
+    if failures:
+        print("FAILED: " + "; ".join(failures))
+        return 1
+    print("test_autopilot_lockstep: passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
