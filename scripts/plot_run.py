@@ -109,10 +109,10 @@ def main():
     fig, ax = plt.subplots(3, 2, figsize=(13, 10), sharex=True)
     ax[0, 0].plot(t, speed)
     ax[0, 0].set_ylabel("speed over ground [m/s]")
-    ax[0, 1].plot(t, heading, label="heading")
+    ax[0, 1].plot(t, heading, ".", markersize=1.5, label="heading")  # dots: no line across 360 -> 0
     if d["setpoint"]:
         ax[0, 1].plot([s for s, _ in d["setpoint"]], [compass_deg(m.data) for _, m in d["setpoint"]],
-                      ".", markersize=1.5, label="set point")
+                      ".", markersize=1.0, label="set point")
     ax[0, 1].set_ylabel("compass heading [deg]")
     ax[0, 1].legend(loc="best")
     ax[1, 0].plot(t, heel)

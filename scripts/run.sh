@@ -34,10 +34,11 @@ port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0
 export ROS_MASTER_URI="http://127.0.0.1:$port"
 set +e
 roslaunch -p "$port" catamaran_sim demo.launch bag:="$bag" "$@" 2>&1 | tee "$log" |
-  grep --line-buffered -E "autopilot_node: (progress|mark [0-9]+ of|tack|gybe|course done)" |
+  sed -u -E 's/\x1b\[[0-9;]*m//g' |
+  grep --line-buffered -E "autopilot_node: (progress: |mark [0-9]+ of [0-9]+ rounded|tack [0-9]+ at|gybe [0-9]+ at)" |
   sed -u -E 's/^.*autopilot_node: /run: /'
 set -e
-summary=$(grep -E "autopilot_node: course done" "$log" | tail -n1 | sed -E 's/^.*course done: //')
+summary=$(grep -E "autopilot_node: course done" "$log" | tail -n1 | sed -E 's/\x1b\[[0-9;]*m//g; s/^.*course done: //')
 if [ -z "$summary" ]; then
   echo "run: the course was not finished; see $log" >&2
   exit 1
