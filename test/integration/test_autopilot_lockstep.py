@@ -13,7 +13,7 @@ import tempfile
 
 def run_record(rtf, out, duration):
     cmd = ["rostest", "catamaran_sim", "autopilot.test", "mode:=record", "rtf:=%s" % rtf, "out:=%s" % out,
-           "duration:=%s" % duration]
+           "duration:=%s" % duration, "time_limit:=%d" % (240 + 1.5 * duration)]
     print("test_autopilot_lockstep: " + " ".join(cmd), flush=True)
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0 or not os.path.exists(out):
