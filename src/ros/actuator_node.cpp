@@ -279,21 +279,8 @@ void ActuatorNode::processPending() {
 }
 
 void ActuatorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
-  const auto& p = msg->pose.pose.position;
-  const auto& o = msg->pose.pose.orientation;
-  const auto& tw = msg->twist.twist;
-  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
-  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && q.coeffs().allFinite() &&
-        allFinite(tw.linear) && allFinite(tw.angular)))
-    return rejectInput(odom_rejected_, "odom", "a NaN or Inf in the pose or twist");
-  if (std::abs(q.norm() - 1.0) > 1e-3)
-    return rejectInput(odom_rejected_, "odom", "orientation not a unit quaternion");
-  const std::string& frame = msg->header.frame_id;
-  const std::string& child = msg->child_frame_id;
-  if (!frame.empty() && frame != world_frame_)
-    return rejectInput(odom_rejected_, "odom", "frame_id '" + frame + "' is not '" + world_frame_ + "'");
-  if (!child.empty() && child != base_frame_)
-    return rejectInput(odom_rejected_, "odom", "child_frame_id '" + child + "' is not '" + base_frame_ + "'");
+  const std::string problem = odometryProblem(*msg, world_frame_, base_frame_);
+  if (!problem.empty()) return rejectInput(odom_rejected_, "odom", problem);
   if (!lockstepBuffered()) return processOdom(*msg);
   pending_.push_back(msg);
   if (pending_.size() > kMaxBuffered) {

@@ -63,5 +63,22 @@ bool allFinite(const geometry_msgs::Vector3& v) {
 
 bool allFinite(const geometry_msgs::Wrench& w) { return allFinite(w.force) && allFinite(w.torque); }
 
+std::string odometryProblem(const nav_msgs::Odometry& m, const std::string& world_frame,
+                            const std::string& base_frame) {
+  const auto& p = m.pose.pose.position;
+  const auto& o = m.pose.pose.orientation;
+  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && q.coeffs().allFinite() &&
+        allFinite(m.twist.twist.linear) && allFinite(m.twist.twist.angular)))
+    return "a NaN or Inf in the pose or twist";
+  if (std::abs(q.norm() - 1.0) > 1e-3) return "orientation not a unit quaternion";
+  const std::string& frame = m.header.frame_id;
+  const std::string& child = m.child_frame_id;
+  if (!frame.empty() && frame != world_frame) return "frame_id '" + frame + "' is not '" + world_frame + "'";
+  if (!child.empty() && child != base_frame)
+    return "child_frame_id '" + child + "' is not '" + base_frame + "'";
+  return "";
+}
+
 }  // namespace ros_glue
 }  // namespace catamaran_sim

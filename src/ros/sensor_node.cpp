@@ -230,19 +230,8 @@ void SensorNode::processPending() {
 }
 
 void SensorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
-  const auto& p = msg->pose.pose.position;
-  const auto& o = msg->pose.pose.orientation;
-  const auto& tw = msg->twist.twist;
-  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
-  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && q.coeffs().allFinite() &&
-        allFinite(tw.linear) && allFinite(tw.angular)))
-    return rejectInput(odom_rejected_, "odom", "a NaN or Inf in the pose or twist");
-  if (std::abs(q.norm() - 1.0) > 1e-3) return rejectInput(odom_rejected_, "odom", "orientation not a unit quaternion");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
-    return rejectInput(odom_rejected_, "odom", "frame_id '" + msg->header.frame_id + "' is not '" + world_frame_ + "'");
-  if (!msg->child_frame_id.empty() && msg->child_frame_id != base_frame_)
-    return rejectInput(odom_rejected_, "odom",
-                       "child_frame_id '" + msg->child_frame_id + "' is not '" + base_frame_ + "'");
+  const std::string problem = odometryProblem(*msg, world_frame_, base_frame_);
+  if (!problem.empty()) return rejectInput(odom_rejected_, "odom", problem);
   if (!lockstep_) return processOdom(*msg);
   pending_.push_back(msg);
   if (pending_.size() > kMaxBuffered) {

@@ -8,6 +8,7 @@
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/Vector3.h>
 #include <geometry_msgs/Wrench.h>
+#include <nav_msgs/Odometry.h>
 
 #include <string>
 
@@ -37,6 +38,11 @@ void addValue(diagnostic_msgs::DiagnosticStatus& status, const std::string& key,
 /// \brief True if every field is finite.
 bool allFinite(const geometry_msgs::Wrench& w);
 bool allFinite(const geometry_msgs::Vector3& v);
+/// \brief Why an odometry message cannot be used ("" if it can): a NaN or Inf in the pose or
+/// twist, an orientation that is not a unit quaternion (to 1e-3), or a frame_id or
+/// child_frame_id (when set) other than `world_frame` and `base_frame`.
+std::string odometryProblem(const nav_msgs::Odometry& m, const std::string& world_frame,
+                            const std::string& base_frame);
 
 }  // namespace ros_glue
 }  // namespace catamaran_sim
