@@ -29,8 +29,8 @@ def main():
     b = run_record("0", os.path.join(tmp, "rtf0.json"), duration)
     common = sorted(set(a) & set(b), key=int)
     differ = [s for s in common if a[s] != b[s]]
-    last = a[common[-1]]
-    moved = (last[0] ** 2 + last[1] ** 2) ** 0.5
+    # How far the boat got from the start (the full course ends where it began).
+    moved = max((a[s][0] ** 2 + a[s][1] ** 2) ** 0.5 for s in common)
     print("test_autopilot_lockstep: %d common stamps over %.0f s, %d differ; the boat moved %.2f m"
           % (len(common), duration, len(differ), moved))
     failures = []
