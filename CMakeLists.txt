@@ -48,6 +48,8 @@ add_library(catamaran_core STATIC
   src/model/hull_resistance.cpp
   src/model/sailing_polar.cpp
   src/model/vessel_state.cpp
+  src/model/planar_model.cpp
+  src/model/nomoto.cpp
   src/model/vessel_model.cpp
   src/model/integrator.cpp
   src/model/yaml_reader.cpp
@@ -151,6 +153,13 @@ target_link_libraries(polar catamaran_core catamaran_tools)
 set_target_properties(polar PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# Nomoto (K, T) of yaw rate to rudder or differential thrust from a turning test (issue 8).
+add_executable(nomoto_fit src/tools/nomoto_fit.cpp)
+target_compile_definitions(nomoto_fit PRIVATE CATAMARAN_SIM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_link_libraries(nomoto_fit catamaran_core catamaran_tools)
+set_target_properties(nomoto_fit PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # ---------------------------------------------------------------------------------------------
 # Benchmarks (Google Benchmark; not tests): build with `cmake --build build --target benchmarks`.
 find_package(benchmark QUIET)
@@ -165,7 +174,7 @@ endif()
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS simulate polar dynamics_node actuator_node environment_node autopilot_node sensor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS simulate polar nomoto_fit dynamics_node actuator_node environment_node autopilot_node sensor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

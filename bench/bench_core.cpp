@@ -40,6 +40,25 @@ const cm::VesselModel& otter() {
   return *model;
 }
 
+// The Otter as the standard and the simplified 3-DOF horizontal models (planar_model.h).
+const cm::VesselModel& otterPlanar(cm::HullModel hm) {
+  static std::unique_ptr<cm::VesselModel> models[3];
+  auto& m = models[static_cast<int>(hm)];
+  if (!m) {
+    cm::VesselParams params;
+    cm::Problems problems;
+    if (cm::loadVesselParams(kConfigDir + "/otter_usv.yaml", &params, &problems)) {
+      params.model = hm;
+      m = cm::VesselModel::create(params, &problems);
+    }
+    if (!m) {
+      std::fputs(problems.str("otter_usv.yaml: ").c_str(), stderr);
+      std::abort();
+    }
+  }
+  return *m;
+}
+
 // The sailing catamaran: hull with resistance, two daggerboards, two rudders, the wing.
 const cm::VesselModel& catamaran() {
   static const std::unique_ptr<cm::VesselModel> model = loadVessel("catamaran.yaml");
@@ -84,7 +103,8 @@ cm::Inputs sailingInputs() {
 void runSteps(benchmark::State& state, cm::Integrator integrator, cm::Attitude attitude,
               const cm::VesselModel& model = otter(), const cm::Inputs& in = turnInputs()) {
   const double h = 0.01;  // [s]
-  const cm::StateVector x0 = movingState(attitude);
+  cm::StateVector x0 = movingState(attitude);
+  model.constrainToPlane(x0, attitude);  // no-op for the 6-DOF model
   cm::StateVector x = x0;
   long k = 0;
   for (auto _ : state) {
@@ -106,6 +126,15 @@ void BM_Rk4StepQuaternion(benchmark::State& state) {
 }
 void BM_SemiImplicitEulerStep(benchmark::State& state) {
   runSteps(state, cm::Integrator::kSemiImplicitEuler, cm::Attitude::kEuler);
+}
+// One RK4 step of the Otter as the standard 3-DOF model (issue 8); the moving state's roll,
+// pitch, heave and their rates are held at zero by the model.
+void BM_Rk4Step3Dof(benchmark::State& state) {
+  runSteps(state, cm::Integrator::kRk4, cm::Attitude::kEuler, otterPlanar(cm::HullModel::k3Dof));
+}
+void BM_Rk4Step3DofSimplified(benchmark::State& state) {
+  runSteps(state, cm::Integrator::kRk4, cm::Attitude::kEuler,
+           otterPlanar(cm::HullModel::k3DofSimplified));
 }
 // The full sailing RK4 step: hull, resistance, keels, rudders, sail and their servos.
 void BM_Rk4StepSailing(benchmark::State& state) {
@@ -225,6 +254,8 @@ BENCHMARK(BM_Derivative);
 BENCHMARK(BM_Rk4Step);
 BENCHMARK(BM_Rk4StepQuaternion);
 BENCHMARK(BM_SemiImplicitEulerStep);
+BENCHMARK(BM_Rk4Step3Dof);
+BENCHMARK(BM_Rk4Step3DofSimplified);
 BENCHMARK(BM_Rk4StepSailing);
 BENCHMARK(BM_Rk4StepSailingQuaternion);
 BENCHMARK(BM_Rk4StepSailingInFullEnvironment)->Arg(100);

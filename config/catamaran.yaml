@@ -3,6 +3,7 @@
 # (one per hull, as catamarans are built). Frames: body FRD about the CO (midships, on the
 # centreline, at the waterline): x forward, y starboard, z down [m]. The hull draft is 0.195 m.
 name: catamaran
+# model: 6dof          # optional: 6dof (default) | 3dof | 3dof_simplified (seed 001 §3.7, README)
 
 constants:
   g: 9.81               # gravity [m/s^2], range [9.7, 9.9]

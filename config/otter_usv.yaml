@@ -3,6 +3,7 @@
 # 25 kg payload. Values and formulas: seed 000 §1-§9 and ../shared/model/otter_hull_notes.md.
 # Frames: body FRD about the CO (midships, centreline, waterline). SI units.
 name: otter_usv
+# model: 6dof          # optional: 6dof (default) | 3dof | 3dof_simplified (seed 001 §3.7, README)
 
 constants:
   g: 9.81               # gravity [m/s^2], range [9.7, 9.9]

@@ -45,6 +45,11 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
   parseIntegrator(integrator, &s.integrator);
   const std::string attitude = top.text("attitude", "euler", {"euler", "quaternion"});
   parseAttitude(attitude, &s.attitude);
+  // Optional override of the vessel file's `model` (planar_model.h).
+  const bool model_given = top.has("model");
+  HullModel model = HullModel::k6Dof;
+  if (model_given)
+    parseHullModel(top.text("model", "6dof", {"6dof", "3dof", "3dof_simplified"}), &model);
   s.step = top.number("step");
   s.duration = top.number("duration");
   s.output_every = top.integer("output_every", 1);
@@ -99,6 +104,20 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
     Problems vp;
     loadVesselParams(s.vessel_file, &s.vessel, &vp);
     for (const auto& q : vp.list()) p.add(s.vessel_file + ": " + q.key, q.value, q.allowed);
+    if (vp.empty() && model_given) s.vessel.model = model;
+    if (vp.empty() && s.vessel.model != HullModel::k6Dof) {
+      // The 3-DOF models hold z, phi, theta, w, p, q at zero (seed 001 §3.7 assumption 1).
+      for (int i = 2; i < 5; ++i) {
+        if (s.eta0(i) != 0.0)
+          p.add("initial.eta[" + std::to_string(i) + "]", formatNumber(s.eta0(i)),
+                std::string("must be 0 with model ") + hullModelName(s.vessel.model) +
+                    " (z, phi, theta are held at zero)");
+        if (s.nu0(i) != 0.0)
+          p.add("initial.nu[" + std::to_string(i) + "]", formatNumber(s.nu0(i)),
+                std::string("must be 0 with model ") + hullModelName(s.vessel.model) +
+                    " (w, p, q are held at zero)");
+      }
+    }
     if (vp.empty()) {
       const RigParams& rig = s.vessel.rig;
       if (rig.rudders.empty() && (s.rudder_cmd != 0.0 || s.rudder0 != 0.0))

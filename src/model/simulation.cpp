@@ -34,6 +34,7 @@ Simulation::Simulation(const VesselModel& model, const Scenario& scenario)
   x_ = makeState(s_.eta0, s_.nu0, s_.n0, trim, s_.attitude);
   x_(kRudder) = s_.rudder0;
   x_(kSail) = s_.sail0;
+  model_.constrainToPlane(x_, s_.attitude);  // 3-DOF models: z, phi, theta, w, p, q = 0
   psi_unwrapped_ = s_.eta0(5);
 }
 

@@ -56,6 +56,8 @@ bool readVesselParams(const YAML::Node& root, VesselParams* out, Problems* probl
   YamlReader top(root, "", &found);
   VesselParams p;
   p.name = top.text("name");
+  // Optional: the equations of motion (planar_model.h); the text check reports other values.
+  parseHullModel(top.text("model", "6dof", {"6dof", "3dof", "3dof_simplified"}), &p.model);
   {
     YamlReader r = top.child("constants");
     p.constants.g = r.number("g");

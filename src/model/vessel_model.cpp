@@ -3,7 +3,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include <cmath>
 #include <map>
+#include <string>
 
 #include "catamaran_sim/model/kinematics.h"
 
@@ -28,7 +30,13 @@ VesselModel::VesselModel(const VesselParams& p)
       crossflow_(p.hydrodynamics, p.constants, p.rigid_body.length,
                  p.hydrostatics.pontoon_beam, hydrostatics_.draft()),
       propellers_(p.propellers),
-      payload_weight_(p.rigid_body.payload_mass * p.constants.g) {}
+      payload_weight_(p.rigid_body.payload_mass * p.constants.g),
+      hull_model_(p.model) {
+  // M3: the u, v, r rows and columns of the 6-DOF M (eq 3.49), or their diagonal (eq 3.58).
+  M3_ = planarBlock(M_);
+  if (hull_model_ == HullModel::k3DofSimplified) M3_ = Mat3(M3_.diagonal().asDiagonal());
+  M3_inv_ = M3_.inverse();
+}
 
 std::unique_ptr<VesselModel> VesselModel::create(const VesselParams& params,
                                                  Problems* problems) {
@@ -68,6 +76,11 @@ std::unique_ptr<VesselModel> VesselModel::create(const VesselParams& params,
   Eigen::LLT<Mat6> llt(0.5 * (m->M_ + m->M_.transpose()));
   if (llt.info() != Eigen::Success)
     found.add("(derived) M", "not positive definite", "check masses, inertia and added mass");
+  Eigen::LLT<Mat3> llt3(m->M3_);
+  if (params.model != HullModel::k6Dof && llt3.info() != Eigen::Success)
+    found.add("(derived) M3", "not positive definite",
+              std::string("model ") + hullModelName(params.model) +
+                  ": check masses, inertia and added mass");
   if (!found.empty()) {
     if (problems) problems->append(found);
     return nullptr;
@@ -79,33 +92,64 @@ Vec2 VesselModel::saturatedPropellers(const StateVector& x) const {
   return propellers_.saturate(x.segment<2>(kProp));
 }
 
+namespace {
+/// \brief Heading of a quaternion [w x y z] [rad] (yaw of the ZYX Euler angles).
+double quaternionHeading(const Vec4& q) {
+  return std::atan2(2.0 * (q(0) * q(3) + q(1) * q(2)), 1.0 - 2.0 * (q(2) * q(2) + q(3) * q(3)));
+}
+}  // namespace
+
+// One function for all hull models, flattened (vessel_model.h), so that the hull terms stay
+// inlined into the 6-DOF path: with a second derivative function calling them the inliner kept
+// them out of line, which cost the 6-DOF derivative 25 ns of its 83 (measured; BENCHMARKS.md,
+// issue 8). The 6-DOF operations are those of the 6-DOF-only version, in the same order: its
+// results are bit-identical.
 StateVector VesselModel::derivative(const StateVector& x, const Inputs& in, Attitude attitude,
                                     HullForces* forces) const {
+  const bool planar = hull_model_ != HullModel::k6Dof;
   StateVector dx;
   dx(kAtt + 3) = 0.0;
   Mat3 R;
-  double phi, theta, psi_c, psi_s;
-  const Vec6 nu = x.segment<6>(kNu);
-  if (attitude == Attitude::kEuler) {
-    const EulerTrig t(x(kAtt), x(kAtt + 1), x(kAtt + 2));
-    R = rotationZyx(t);
-    phi = x(kAtt);
-    theta = x(kAtt + 1);
-    psi_c = t.cpsi;
-    psi_s = t.spsi;
-    dx.segment<3>(kAtt) = eulerRateTransform(t) * nu.tail<3>();  // T(phi,theta) w
+  double z, phi, theta, psi_c, psi_s;
+  Vec6 nu = x.segment<6>(kNu);
+  if (planar) {
+    // Seed 001 assumption 1: z = phi = theta = 0 and w = p = q = 0, whatever x holds there.
+    dx.setZero();
+    const double psi = attitude == Attitude::kEuler ? x(kAtt + 2)
+                                                    : quaternionHeading(x.segment<4>(kAtt));
+    psi_c = std::cos(psi);
+    psi_s = std::sin(psi);
+    R << psi_c, -psi_s, 0.0, psi_s, psi_c, 0.0, 0.0, 0.0, 1.0;
+    z = phi = theta = 0.0;
+    nu(2) = nu(3) = nu(4) = 0.0;
+    // eta_dot = J(psi) nu (eq 3.48), kinematics with the absolute nu.
+    dx(kPos) = psi_c * nu(0) - psi_s * nu(1);
+    dx(kPos + 1) = psi_s * nu(0) + psi_c * nu(1);
+    if (attitude == Attitude::kEuler) dx(kAtt + 2) = nu(5);
+    else dx.segment<4>(kAtt) = quaternionRate(x.segment<4>(kAtt), Vec3(0.0, 0.0, nu(5)));
   } else {
-    const Vec4 q = x.segment<4>(kAtt);
-    R = rotationFromQuaternion(q);
-    const Vec3 e = eulerFromRotation(R);
-    phi = e(0);
-    theta = e(1);
-    const double h = std::hypot(R(0, 0), R(1, 0));  // cos(theta) >= 0
-    psi_c = h > 0.0 ? R(0, 0) / h : 1.0;
-    psi_s = h > 0.0 ? R(1, 0) / h : 0.0;
-    dx.segment<4>(kAtt) = quaternionRate(q, nu.tail<3>());
+    if (attitude == Attitude::kEuler) {
+      const EulerTrig t(x(kAtt), x(kAtt + 1), x(kAtt + 2));
+      R = rotationZyx(t);
+      phi = x(kAtt);
+      theta = x(kAtt + 1);
+      psi_c = t.cpsi;
+      psi_s = t.spsi;
+      dx.segment<3>(kAtt) = eulerRateTransform(t) * nu.tail<3>();  // T(phi,theta) w
+    } else {
+      const Vec4 q = x.segment<4>(kAtt);
+      R = rotationFromQuaternion(q);
+      const Vec3 e = eulerFromRotation(R);
+      phi = e(0);
+      theta = e(1);
+      const double h = std::hypot(R(0, 0), R(1, 0));  // cos(theta) >= 0
+      psi_c = h > 0.0 ? R(0, 0) / h : 1.0;
+      psi_s = h > 0.0 ? R(1, 0) / h : 0.0;
+      dx.segment<4>(kAtt) = quaternionRate(q, nu.tail<3>());
+    }
+    dx.segment<3>(kPos) = R * nu.head<3>();  // kinematics use the absolute nu (notes §9)
+    z = x(kPos + 2);
   }
-  dx.segment<3>(kPos) = R * nu.head<3>();  // kinematics use the absolute nu (notes §9)
 
   // Current in body axes from heading only (PVS; seed 000 eqs 12-14), and its rate.
   const double u_c = in.current_ned(0) * psi_c + in.current_ned(1) * psi_s;
@@ -115,6 +159,67 @@ StateVector VesselModel::derivative(const StateVector& x, const Inputs& in, Atti
   nu_r(1) -= v_c;
 
   const Vec2 n_sat = propellers_.saturate(x.segment<2>(kProp));
+  const Vec6 tau = wrench(x, in, R, z, phi, theta, nu, nu_r, n_sat, dx, forces);
+
+  if (planar) {
+    // M3 nu_r3_dot = tau3 (the X, Y, N rows; eq 3.47), then + nu_c_dot as in 6-DOF.
+    const Vec3 tau3(tau(0), tau(1), tau(5));
+    const Vec3 nu3_dot = M3_inv_ * tau3;
+    dx(kNu) = nu3_dot(0) + nu(5) * v_c;
+    dx(kNu + 1) = nu3_dot(1) - nu(5) * u_c;
+    dx(kNu + 5) = nu3_dot(2);
+  } else {
+    Vec6 nu_dot = M_inv_ * tau;           // nu_r_dot
+    nu_dot(0) += nu(5) * v_c;                 // + nu_c_dot = [r v_c, -r u_c, 0, 0, 0, 0]
+    nu_dot(1) -= nu(5) * u_c;
+    dx.segment<6>(kNu) = nu_dot;
+  }
+  dx.segment<2>(kProp) = propellers_.rate(in.n_cmd, n_sat);
+  return dx;
+}
+
+Vec3 VesselModel::planarLinearDamping() const {
+  const Vec6& d = damping_.linear();
+  return Vec3(d(0), d(1), d(5));
+}
+
+void VesselModel::constrainToPlane(StateVector& x, Attitude attitude) const {
+  if (hull_model_ == HullModel::k6Dof) return;
+  x(kPos + 2) = 0.0;
+  if (attitude == Attitude::kEuler) {
+    x(kAtt) = 0.0;
+    x(kAtt + 1) = 0.0;
+  } else {
+    const double psi = quaternionHeading(x.segment<4>(kAtt));
+    x.segment<4>(kAtt) << std::cos(psi / 2), 0.0, 0.0, std::sin(psi / 2);
+  }
+  x(kNu + 2) = x(kNu + 3) = x(kNu + 4) = 0.0;
+}
+
+void VesselModel::simplifiedHullTerms(const Vec6& nu_r, Vec6* damping_out, Vec6* crossflow_out,
+                                      Vec6* coriolis_out) const {
+  Vec6& damping = *damping_out;
+  Vec6& crossflow = *crossflow_out;
+  Vec6& coriolis = *coriolis_out;
+  // Simplified 3-DOF (eqs 3.56, 3.59, 3.60): linear diagonal D3, no D_n (no quadratic yaw
+  // damping, no crossflow), C of the diagonal M3. The resistance curve, when the vessel has
+  // one, stays: it is the surge entry of the diagonal D, without which surge is undamped.
+  const Vec3 nu3(nu_r(0), nu_r(1), nu_r(5));
+  const Vec3 d3 = planarLinearDamping();
+  const Vec3 c3 = simplifiedCoriolis(M3_, nu3);
+  damping = Vec6::Zero();
+  coriolis = Vec6::Zero();
+  crossflow = Vec6::Zero();
+  for (int i = 0; i < 3; ++i) {
+    damping(kPlanarDof[i]) = -d3(i) * nu3(i);
+    coriolis(kPlanarDof[i]) = -c3(i);
+  }
+  if (resistance_) damping(0) = resistance_->force(nu_r(0));
+}
+
+Vec6 VesselModel::wrench(const StateVector& x, const Inputs& in, const Mat3& R, double z,
+                         double phi, double theta, const Vec6& nu, const Vec6& nu_r,
+                         const Vec2& n_sat, StateVector& dx, HullForces* forces) const {
   // Foils: the water (current) and air (wind) velocities in body axes [m/s].
   const Vec3 water_body = R.transpose() * Vec3(in.current_ned(0), in.current_ned(1), 0.0);
   Vec6 keel = Vec6::Zero(), rudders = Vec6::Zero(), sail = Vec6::Zero();
@@ -145,11 +250,16 @@ StateVector VesselModel::derivative(const StateVector& x, const Inputs& in, Atti
   const Vec6 propellers = in.model_actuators ? propellers_.wrench(n_sat) : Vec6::Zero();
   // Each term is added to tau as it is computed, and stored only when a breakdown is asked
   // for (the hot path of RK4 never stores the eight wrenches).
-  Vec6 damping = damping_.tau(nu_r);
-  if (resistance_) damping(0) = resistance_->force(nu_r(0));  // sailing-speed resistance
-  const Vec6 crossflow = crossflow_.tau(nu_r);
-  const Vec6 coriolis = -(rigid_body_.coriolis(nu_r) + added_mass_.coriolis(nu_r));
-  const Vec6 restoring = hydrostatics_.restoring(x(kPos + 2), phi, theta);
+  Vec6 damping, crossflow, coriolis;
+  if (hull_model_ != HullModel::k3DofSimplified) {
+    damping = damping_.tau(nu_r);
+    if (resistance_) damping(0) = resistance_->force(nu_r(0));  // sailing-speed resistance
+    crossflow = crossflow_.tau(nu_r);
+    coriolis = -(rigid_body_.coriolis(nu_r) + added_mass_.coriolis(nu_r));
+  } else {
+    simplifiedHullTerms(nu_r, &damping, &crossflow, &coriolis);
+  }
+  const Vec6 restoring = hydrostatics_.restoring(z, phi, theta);
   Vec6 ballast = Vec6::Zero();
   const BallastParams& b = p_.ballast;
   if (b.model == BallastModel::kPayloadWeight) {
@@ -179,13 +289,7 @@ StateVector VesselModel::derivative(const StateVector& x, const Inputs& in, Atti
     forces->total = tau;
     forces->sail_load = sail_load;
   }
-
-  Vec6 nu_dot = M_inv_ * tau;           // nu_r_dot
-  nu_dot(0) += nu(5) * v_c;                 // + nu_c_dot = [r v_c, -r u_c, 0, 0, 0, 0]
-  nu_dot(1) -= nu(5) * u_c;
-  dx.segment<6>(kNu) = nu_dot;
-  dx.segment<2>(kProp) = propellers_.rate(in.n_cmd, n_sat);
-  return dx;
+  return tau;
 }
 
 }  // namespace model

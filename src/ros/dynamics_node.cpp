@@ -48,6 +48,9 @@ bool DynamicsNode::readParams() {
   base_frd_frame_ = prefix + r.text("base_frd_frame", "base_link_frd");
   model::parseIntegrator(r.text("integrator", "rk4", {"rk4", "semi_implicit_euler"}), &integrator_);
   model::parseAttitude(r.text("attitude", "quaternion", {"quaternion", "euler"}), &attitude_);
+  // ~model: the hull model (planar_model.h); "vessel" (default) keeps the vessel file's.
+  const std::string hull_model =
+      r.text("model", "vessel", {"vessel", "6dof", "3dof", "3dof_simplified"});
   const auto p0 = r.numbers("initial_position", {0, 0, 0}, "m, world ENU");
   const auto rpy0 = r.numbers("initial_rpy", {0, 0, M_PI / 2}, "rad, base_link in world");
   const auto tw0 = r.numbers("initial_twist", {0, 0, 0, 0, 0, 0}, "m/s, rad/s, base_link");
@@ -73,6 +76,7 @@ bool DynamicsNode::readParams() {
   model::VesselParams vp;
   model::Problems vessel_problems;
   if (model::loadVesselParams(vessel_file_, &vp, &vessel_problems)) {
+    if (hull_model != "vessel") model::parseHullModel(hull_model, &vp.model);
     model_ = model::VesselModel::create(vp, &vessel_problems);
   }
   for (const auto& p : vessel_problems.list()) r.problems().add(vessel_file_ + ": " + p.key, p.value, p.allowed);
@@ -92,6 +96,11 @@ bool DynamicsNode::readParams() {
       frames::fluToFrd(Eigen::Vector3d(tw0[3], tw0[4], tw0[5]));
   const double trim = vp.ballast.model == model::BallastModel::kTrimMoment ? vp.ballast.trim_initial : 0.0;
   x0_ = model::makeState(eta, nu, model::Vec2::Zero(), trim, attitude_);
+  const model::StateVector given = x0_;
+  model_->constrainToPlane(x0_, attitude_);  // 3-DOF: z, roll, pitch (and w, p, q) held at 0
+  if ((x0_ - given).cwiseAbs().maxCoeff() > 1e-12)
+    ROS_WARN("%s: the 3-DOF model holds z, roll and pitch (and w, p, q) at 0: the initial state's were set to 0",
+             name_.c_str());
   x_ = x0_;
   return true;
 }
@@ -193,6 +202,10 @@ bool DynamicsNode::onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Re
       const Eigen::Quaterniond qn = q_ned_frd.normalized();
       x_.segment<4>(model::kAtt) << qn.w(), qn.x(), qn.y(), qn.z();
     }
+    const model::StateVector given = x_;
+    model_->constrainToPlane(x_, attitude_);  // after the attitude is set, so that it holds
+    if ((x_ - given).cwiseAbs().maxCoeff() > 1e-12)
+      ROS_WARN("%s: reset: the 3-DOF model holds z, roll and pitch (and w, p, q) at 0: set to 0", name_.c_str());
   }
   failed_ = false;
   anchor_wall_ = ros::WallTime::now();

@@ -24,10 +24,11 @@ namespace {
 
 const char* kUsage =
     "usage: polar --vessel FILE.yaml --wind S1,S2,... --out polar.csv [--angles FROM:STEP:TO]\n"
-    "             [--side port|starboard] [--png polar.png]\n"
+    "             [--side port|starboard] [--png polar.png] [--model 6dof|3dof|3dof_simplified]\n"
     "  FILE: in config/ or a path. Wind speeds [m/s]; true wind angles [deg] (default 0:5:180).\n"
     "  Columns: true_wind_speed, true_wind_angle_deg, boat_speed, vmg, sail_angle, rudder_angle,\n"
-    "  heel, leeway (SI, radians; vmg positive toward the wind; side port = wind over port).\n";
+    "  heel, leeway (SI, radians; vmg positive toward the wind; side port = wind over port).\n"
+    "  --model: the hull model (default: the vessel file's `model`; 3-DOF: heel 0).\n";
 
 bool parseList(const std::string& text, std::vector<double>* out) {
   std::stringstream ss(text);
@@ -45,7 +46,7 @@ bool parseList(const std::string& text, std::vector<double>* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string vessel, out, png, angles = "0:5:180", side_name = "port";
+  std::string vessel, out, png, angles = "0:5:180", side_name = "port", model_name;
   std::vector<double> winds;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     else if (a == "--png" && has) png = argv[++i];
     else if (a == "--angles" && has) angles = argv[++i];
     else if (a == "--side" && has) side_name = argv[++i];
+    else if (a == "--model" && has) model_name = argv[++i];
     else if (a == "-h" || a == "--help") { std::fputs(kUsage, stdout); return 0; }
     else { std::fprintf(stderr, "polar: unexpected argument '%s'\n%s", a.c_str(), kUsage); return 2; }
   }
@@ -76,7 +78,13 @@ int main(int argc, char** argv) {
   cm::VesselParams params;
   cm::Problems problems;
   std::unique_ptr<cm::VesselModel> model;
-  if (cm::loadVesselParams(path, &params, &problems)) model = cm::VesselModel::create(params, &problems);
+  if (cm::loadVesselParams(path, &params, &problems)) {
+    if (!model_name.empty() && !cm::parseHullModel(model_name, &params.model)) {
+      std::fprintf(stderr, "polar: --model = %s: must be one of %s\n", model_name.c_str(), cm::hullModelChoices());
+      return 2;
+    }
+    model = cm::VesselModel::create(params, &problems);
+  }
   if (!model) { std::fputs(problems.str(path + ": ").c_str(), stderr); return 2; }
   if (!model->hasSail()) { std::fprintf(stderr, "polar: %s has no sail\n", path.c_str()); return 2; }
 

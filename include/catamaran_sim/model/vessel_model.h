@@ -46,9 +46,23 @@ class VesselModel {
   /// `problems` (the parameters' own problems and derived ones: unstable hull, M not SPD).
   static std::unique_ptr<VesselModel> create(const VesselParams& params, Problems* problems);
 
-  /// \brief dx/dt at state x; fills `forces` if given.
-  StateVector derivative(const StateVector& x, const Inputs& in, Attitude attitude,
-                         HullForces* forces = nullptr) const;
+  /// \brief dx/dt at state x; fills `forces` if given. With a 3-DOF hull model the
+  /// derivatives of z, phi, theta, w, p, q are zero and every force is evaluated with them at
+  /// zero (planar_model.h); `forces` then holds the 6-DOF wrenches of that planar state, of
+  /// which only X, Y, N act. Flattened (GCC/Clang: every call inside is inlined), for speed.
+  __attribute__((flatten)) StateVector derivative(const StateVector& x, const Inputs& in,
+                                                  Attitude attitude,
+                                                  HullForces* forces = nullptr) const;
+
+  HullModel hullModel() const { return hull_model_; }
+  /// \brief M3: rows and columns u, v, r of M (standard 3-DOF, seed 001 eq 3.49), or their
+  /// diagonal (simplified, eq 3.58); for the 6-DOF model the standard block.
+  const Mat3& planarMassMatrix() const { return M3_; }
+  /// \brief The diagonal of D3 (eq 3.51 / 3.60): -X_u, -Y_v, -N_r [N s/m, N m s/rad].
+  Vec3 planarLinearDamping() const;
+  /// \brief With a 3-DOF model, sets z, phi, theta, w, p, q of x to zero (a quaternion becomes
+  /// the pure yaw of its heading); with 6-DOF leaves x alone.
+  void constrainToPlane(StateVector& x, Attitude attitude) const;
 
   const VesselParams& params() const { return p_; }
   const Mat6& massMatrix() const { return M_; }
@@ -68,6 +82,15 @@ class VesselModel {
 
  private:
   explicit VesselModel(const VesselParams& p);
+  /// \brief The simplified 3-DOF model's damping and Coriolis terms (kept out of line, off
+  /// the 6-DOF path).
+  __attribute__((noinline)) void simplifiedHullTerms(const Vec6& nu_r, Vec6* damping,
+                                                     Vec6* crossflow, Vec6* coriolis) const;
+  /// \brief tau of every source at the state (foils, actuators, hull, restoring, external),
+  /// body FRD about the CO; writes the servo and trim rates into dx (one caller: derivative).
+  Vec6 wrench(const StateVector& x, const Inputs& in, const Mat3& R, double z, double phi,
+              double theta, const Vec6& nu, const Vec6& nu_r, const Vec2& n_sat,
+              StateVector& dx, HullForces* forces) const;
   VesselParams p_;
   RigidBody rigid_body_;
   Hydrostatics hydrostatics_;
@@ -79,6 +102,8 @@ class VesselModel {
   double payload_weight_;  ///< m_p g [N]
   std::vector<Foil> keels_, rudders_, sail_;  ///< sail_ holds zero or one foil
   std::unique_ptr<HullResistance> resistance_;  ///< replaces -X_u u_r when set
+  HullModel hull_model_;
+  Mat3 M3_, M3_inv_;  ///< planar mass matrix and its inverse
 };
 
 }  // namespace model

@@ -10,6 +10,7 @@
 #include "catamaran_sim/model/actuator_dynamics.h"
 #include "catamaran_sim/model/foil.h"
 #include "catamaran_sim/model/hull_resistance.h"
+#include "catamaran_sim/model/planar_model.h"
 #include "catamaran_sim/model/problems.h"
 #include "catamaran_sim/model/types.h"
 
@@ -128,6 +129,9 @@ struct WindageParams {
 
 struct VesselParams {
   std::string name = "otter_usv";
+  /// \brief The equations of motion: the 6-DOF hull, or one of the 3-DOF horizontal models
+  /// of seed 001 §3.7 derived from it (planar_model.h); top-level key `model`, default 6dof.
+  HullModel model = HullModel::k6Dof;
   PhysicalConstants constants;
   RigidBodyParams rigid_body;
   HydrostaticsParams hydrostatics;
