@@ -4,7 +4,8 @@ set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$here/_build"
-if [ ! -f "$build/CMakeCache.txt" ]; then
+# A configure that failed (missing packages) leaves a cache but no Makefile: configure again.
+if [ ! -f "$build/CMakeCache.txt" ] || [ ! -f "$build/Makefile" ]; then
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
     -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
 fi

@@ -29,17 +29,32 @@ Environment::Environment(const EnvironmentParams& params, const VesselModel& ves
                             : wind_height_) {
   const VesselParams& v = vessel.params();
   if (v.has_windage) windage_ = std::make_unique<HullWindage>(v.windage, v.rig.rho_air);
+  steady_current_ = current_.velocityNed(0.0);
+  windAt(0.0, &steady_wind_ned_, &steady_wind_hull_ned_);
+}
+
+// Inlined by force: called out of line it made every sample 230 ns slower (BM_EnvironmentSample).
+__attribute__((always_inline)) inline void Environment::windAt(double t, Vec3* at_sail,
+                                                               Vec3* at_hull) const {
+  // One evaluation of the wind direction and reference speed serves both heights.
+  const double speed = wind_.referenceSpeed(t), from = wind_.directionFrom(t);
+  const Vec3 unit_to = -Vec3(std::cos(from), std::sin(from), 0.0);
+  *at_sail = speed * wind_.profileFactor(wind_height_) * unit_to;
+  *at_hull = speed * wind_.profileFactor(hull_wind_height_) * unit_to;
 }
 
 EnvironmentSample Environment::sample(double t, double north, double east, double psi,
                                       const Vec6& nu) const {
   EnvironmentSample s;
-  // One evaluation of the wind direction and reference speed serves both heights.
-  const double speed = wind_.referenceSpeed(t), from = wind_.directionFrom(t);
-  const Vec3 unit_to = -Vec3(std::cos(from), std::sin(from), 0.0);
-  s.wind_ned = speed * wind_.profileFactor(wind_height_) * unit_to;
-  s.wind_hull_ned = speed * wind_.profileFactor(hull_wind_height_) * unit_to;
-  s.current_ned = current_.velocityNed(t);
+  // Calm air (speed 0; gusts need a speed) and a steady current are the same at every t:
+  // taken once, at construction, by the same code.
+  if (wind_.params().speed > 0.0) {
+    windAt(t, &s.wind_ned, &s.wind_hull_ned);
+  } else {
+    s.wind_ned = steady_wind_ned_;
+    s.wind_hull_ned = steady_wind_hull_ned_;
+  }
+  s.current_ned = current_.params().varies() ? current_.velocityNed(t) : steady_current_;
   if (windage_) s.wind_on_hull = windage_->wrench(nu, psi, s.wind_hull_ned);
   if (!waves_.calm()) s.waves = wave_loads_.wrench(waves_, north, east, psi, t, &s.elevation);
   return s;

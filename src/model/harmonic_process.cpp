@@ -30,7 +30,6 @@ HarmonicProcess HarmonicProcess::fromSpectrum(const std::function<double(double)
   HarmonicProcess p;
   if (n < 1 || !(omega_hi > omega_lo) || !(omega_lo > 0.0 || spacing == Spacing::kLinear))
     return p;
-  p.harmonics_.reserve(n);
   const bool log = spacing == Spacing::kLogarithmic;
   const double a = log ? std::log(omega_lo) : omega_lo;
   const double b = log ? std::log(omega_hi) : omega_hi;
@@ -50,30 +49,34 @@ HarmonicProcess HarmonicProcess::fromSpectrum(const std::function<double(double)
 }
 
 void HarmonicProcess::push(const Harmonic& h) {
-  harmonics_.push_back(h);
   amplitudes_.push_back(h.amplitude);
   omegas_.push_back(h.omega);
   phases_.push_back(h.phase);
 }
 
 double HarmonicProcess::value(double t) const {
-  return sumOfCosines(amplitudes_.data(), omegas_.data(), phases_.data(),
-                      static_cast<int>(harmonics_.size()), t);
+  double x = 0.0;
+  forEachSinCos(
+      static_cast<int>(amplitudes_.size()), [&](int i) { return omegas_[i] * t + phases_[i]; },
+      [&](int i, double, double c) { x += amplitudes_[i] * c; });
+  return x;
 }
 
 double HarmonicProcess::rate(double t) const {
-  return sumOfCosineRates(amplitudes_.data(), omegas_.data(), phases_.data(),
-                          static_cast<int>(harmonics_.size()), t);
+  double x = 0.0;
+  forEachSinCos(
+      static_cast<int>(amplitudes_.size()), [&](int i) { return omegas_[i] * t + phases_[i]; },
+      [&](int i, double s, double) { x -= amplitudes_[i] * omegas_[i] * s; });
+  return x;
 }
 
 double HarmonicProcess::variance() const {
   double v = 0.0;
-  for (const Harmonic& h : harmonics_) v += 0.5 * h.amplitude * h.amplitude;
+  for (double a : amplitudes_) v += 0.5 * a * a;
   return v;
 }
 
 void HarmonicProcess::scale(double factor) {
-  for (Harmonic& h : harmonics_) h.amplitude *= factor;
   for (double& a : amplitudes_) a *= factor;
 }
 

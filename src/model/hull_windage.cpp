@@ -36,6 +36,8 @@ Vec6 HullWindage::relativeWindWrench(double u_rw, double v_rw) const {
 
 Vec6 HullWindage::wrench(const Vec6& nu, double psi, const Vec3& wind_ned) const {
   // Seed 001 eqs 3.43-3.44: the air velocity in the horizontal body axes (psi only).
+  // Without wind, what the wind adds is nothing (the two terms below would cancel exactly).
+  if (!p_.include_still_air && wind_ned(0) == 0.0 && wind_ned(1) == 0.0) return Vec6::Zero();
   const double c = std::cos(psi), s = std::sin(psi);
   const double u_w = c * wind_ned(0) + s * wind_ned(1);
   const double v_w = -s * wind_ned(0) + c * wind_ned(1);

@@ -53,30 +53,29 @@ Row Simulation::row(long k) const {
   r[14] = x_(kProp + 1);
   r[15] = x_(kRudder);
   r[16] = x_(kSail);
-  const EnvironmentSample env = env_.sample(r[0], x_(kPos), x_(kPos + 1), r[6], x_.segment<6>(kNu));
-  r[17] = env.wind_ned(0);
-  r[18] = env.wind_ned(1);
-  r[19] = env.current_ned(0);
-  r[20] = env.current_ned(1);
-  r[21] = env.elevation;
+  r[17] = sample_.wind_ned(0);  // the sample of this state, taken for the next step
+  r[18] = sample_.wind_ned(1);
+  r[19] = sample_.current_ned(0);
+  r[20] = sample_.current_ned(1);
+  r[21] = sample_.elevation;
   return r;
 }
 
 void Simulation::sampleEnvironment(double t) {
   const double psi = eulerAngles(x_, s_.attitude)(2);
-  const EnvironmentSample e = env_.sample(t, x_(kPos), x_(kPos + 1), psi, x_.segment<6>(kNu));
-  inputs_.current_ned = e.current_ned;
-  inputs_.wind_ned = e.wind_ned;
-  inputs_.tau_external = s_.external_wrench + e.disturbance();
+  sample_ = env_.sample(t, x_(kPos), x_(kPos + 1), psi, x_.segment<6>(kNu));
+  inputs_.current_ned = sample_.current_ned;
+  inputs_.wind_ned = sample_.wind_ned;
+  inputs_.tau_external = s_.external_wrench + sample_.disturbance();
 }
 
 RunResult Simulation::run(const std::function<void(const Row&)>& sink,
                           const std::function<void(double)>& progress) {
   RunResult result;
   const long report_every = std::max(1L, s_.steps / 200);
+  sampleEnvironment(0.0);
   sink(row(0));
   for (long k = 1; k <= s_.steps; ++k) {
-    sampleEnvironment((k - 1) * s_.step);
     step(model_, s_.integrator, s_.attitude, inputs_, s_.step, x_);
     if (!x_.allFinite()) {
       result.finite = false;
@@ -91,6 +90,7 @@ RunResult Simulation::run(const std::function<void(const Row&)>& sink,
       psi_unwrapped_ += std::remainder(psi - psi_unwrapped_, 2.0 * M_PI);
     }
     result.steps_done = k;
+    sampleEnvironment(k * s_.step);  // the inputs of the next step, and this row's columns
     if (k % s_.output_every == 0) sink(row(k));
     if (progress && k % report_every == 0) progress(static_cast<double>(k) / s_.steps);
   }

@@ -82,19 +82,11 @@ double WaveField::spectrum(double omega) const {
 }
 
 double WaveField::elevation(double north, double east, double t) const {
-  constexpr int kChunk = 64;
-  double x[kChunk], sn[kChunk], cs[kChunk];
   double zeta = 0.0;
-  const int n = static_cast<int>(components_.size());
-  for (int start = 0; start < n; start += kChunk) {
-    const int m = std::min(kChunk, n - start);
-    for (int i = 0; i < m; ++i) {
-      const int j = start + i;
-      x[i] = omega_[j] * t - (north * k_cos_[j] + east * k_sin_[j]) + phase_[j];
-    }
-    sinCosArray(x, sn, cs, m);
-    for (int i = 0; i < m; ++i) zeta += amplitude_[start + i] * cs[i];
-  }
+  forEachSinCos(
+      static_cast<int>(components_.size()),
+      [&](int j) { return omega_[j] * t - (north * k_cos_[j] + east * k_sin_[j]) + phase_[j]; },
+      [&](int j, double, double cos_theta) { zeta += amplitude_[j] * cos_theta; });
   return zeta;
 }
 
@@ -114,29 +106,20 @@ WaveLoads::WaveLoads(double rho, double g, double length, double beam, double dr
 
 Vec6 WaveLoads::wrench(const WaveField& w, double north, double east, double psi, double t,
                        double* elevation) const {
-  constexpr int kChunk = 64;
-  double th[kChunk], sn[kChunk], cs[kChunk];
   const double cpsi = std::cos(psi), spsi = std::sin(psi);
   double x = 0.0, y = 0.0, n = 0.0, zeta = 0.0;
-  const int count = static_cast<int>(w.components_.size());
-  for (int start = 0; start < count; start += kChunk) {
-    const int m = std::min(kChunk, count - start);
-    for (int i = 0; i < m; ++i) {
-      const int j = start + i;
-      th[i] = w.omega_[j] * t - (north * w.k_cos_[j] + east * w.k_sin_[j]) + w.phase_[j];
-    }
-    sinCosArray(th, sn, cs, m);
-    for (int i = 0; i < m; ++i) {
-      const int j = start + i;
-      const double slope = w.slope_amplitude_[j] * sn[i];  // d zeta / d(travel direction)
-      const double cos_b = w.cos_chi_[j] * cpsi + w.sin_chi_[j] * spsi;  // beta = chi - psi
-      const double sin_b = w.sin_chi_[j] * cpsi - w.cos_chi_[j] * spsi;
-      x += cos_b * slope;
-      y += sin_b * slope;
-      n += 2.0 * sin_b * cos_b * slope * slope;
-      zeta += w.amplitude_[j] * cs[i];
-    }
-  }
+  forEachSinCos(
+      static_cast<int>(w.components_.size()),
+      [&](int j) { return w.omega_[j] * t - (north * w.k_cos_[j] + east * w.k_sin_[j]) + w.phase_[j]; },
+      [&](int j, double sin_theta, double cos_theta) {
+        const double slope = w.slope_amplitude_[j] * sin_theta;  // d zeta / d(travel direction)
+        const double cos_b = w.cos_chi_[j] * cpsi + w.sin_chi_[j] * spsi;  // beta = chi - psi
+        const double sin_b = w.sin_chi_[j] * cpsi - w.cos_chi_[j] * spsi;
+        x += cos_b * slope;
+        y += sin_b * slope;
+        n += 2.0 * sin_b * cos_b * slope * slope;
+        zeta += w.amplitude_[j] * cos_theta;
+      });
   if (elevation) *elevation = zeta;
   Vec6 tau = Vec6::Zero();
   tau(0) = -force_gain_ * x;

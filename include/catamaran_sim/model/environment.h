@@ -52,6 +52,10 @@ class Environment {
   WaveLoads wave_loads_;
   std::unique_ptr<HullWindage> windage_;  ///< null for a vessel file without `windage`
   double wind_height_, hull_wind_height_;
+  /// \brief The true wind at t at the sail's and at the hull's height, NED [m/s].
+  void windAt(double t, Vec3* at_sail, Vec3* at_hull) const;
+  Vec2 steady_current_;  ///< the current when it does not vary [m/s]
+  Vec3 steady_wind_ned_, steady_wind_hull_ned_;  ///< the wind when calm (zeros) [m/s]
 };
 
 }  // namespace model

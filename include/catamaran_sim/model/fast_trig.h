@@ -45,13 +45,23 @@ inline void sinCos(double x, double* sin_x, double* cos_x) {
   *cos_x = (1.0 - 2.0 * cos_negative) * (c + odd * (s - c));
 }
 
-/// \brief sum_i a_i cos(w_i t + p_i) over n terms, summed in order (so the result does not
-/// depend on the vector width the CPU offers).
-double sumOfCosines(const double* a, const double* w, const double* p, int n, double t);
-/// \brief -sum_i a_i w_i sin(w_i t + p_i): the time derivative of sumOfCosines.
-double sumOfCosineRates(const double* a, const double* w, const double* p, int n, double t);
 /// \brief sin and cos of x[i], i < n, into s and c.
 void sinCosArray(const double* x, double* s, double* c, int n);
+
+/// \brief For i = 0 .. n-1 in order: body(i, sin x_i, cos x_i) with x_i = angle(i), the sines
+/// and cosines taken 64 at a time by sinCosArray. Callers sum in `body` in index order, so a
+/// result does not depend on the vector width the CPU offers.
+template <class Angle, class Body>
+void forEachSinCos(int n, Angle angle, Body body) {
+  constexpr int kChunk = 64;
+  double x[kChunk], s[kChunk], c[kChunk];
+  for (int start = 0; start < n; start += kChunk) {
+    const int m = n - start < kChunk ? n - start : kChunk;
+    for (int i = 0; i < m; ++i) x[i] = angle(start + i);
+    sinCosArray(x, s, c, m);
+    for (int i = 0; i < m; ++i) body(start + i, s[i], c[i]);
+  }
+}
 
 }  // namespace model
 }  // namespace catamaran_sim

@@ -54,13 +54,11 @@ class HarmonicProcess {
   double variance() const;
   /// \brief Scales every amplitude by `factor`.
   void scale(double factor);
-  const std::vector<Harmonic>& harmonics() const { return harmonics_; }
-  bool empty() const { return harmonics_.empty(); }
+  bool empty() const { return amplitudes_.empty(); }
 
  private:
   void push(const Harmonic& h);
-  std::vector<Harmonic> harmonics_;
-  std::vector<double> amplitudes_, omegas_, phases_;  ///< the same, one array each (fast_trig.h)
+  std::vector<double> amplitudes_, omegas_, phases_;  ///< one array each (fast_trig.h) [unit, rad/s, rad]
 };
 
 /// \brief Integral of f over [a, b] by composite Simpson with n (even) intervals.

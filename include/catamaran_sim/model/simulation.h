@@ -50,11 +50,13 @@ class Simulation {
 
  private:
   Row row(long k) const;
-  /// \brief Sets the inputs' wind, current and external wrench for the step from t.
+  /// \brief Samples the environment at the current state and time t into sample_ and sets
+  /// the inputs' wind, current and external wrench for the step from t.
   void sampleEnvironment(double t);
   const VesselModel& model_;
   Scenario s_;
   Environment env_;
+  EnvironmentSample sample_;  ///< the environment at the current state
   Inputs inputs_;
   StateVector x_;
   double psi_unwrapped_;  ///< continuous heading [rad] (quaternion option)
