@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-  std_srvs tf2 tf2_ros visualization_msgs dynamic_reconfigure rosbag_storage topic_tools)
+  std_srvs tf2 tf2_ros visualization_msgs dynamic_reconfigure rosbag_storage topic_tools nodelet pluginlib)
 # catkin puts the devel space's Python folder on PYTHONPATH only if it exists when catkin is
 # configured; the message modules are generated into it later. Create it first, so that a
 # fresh build's rostests can import catamaran_sim.msg and .srv.
@@ -78,7 +78,10 @@ target_include_directories(catamaran_core PUBLIC
 # yaml-cpp's static archive where Debian ships it, so that `simulate` can be a static program.
 find_library(YAML_CPP_STATIC_LIB NAMES libyaml-cpp.a)
 if(YAML_CPP_STATIC_LIB)
-  target_link_libraries(catamaran_core PUBLIC Eigen3::Eigen ${YAML_CPP_STATIC_LIB})
+  # The archive is not position-independent: the nodelet library (a shared object) takes the
+  # shared yaml-cpp. $<TARGET_PROPERTY:SHARED_YAML> is the property of the target being linked.
+  target_link_libraries(catamaran_core PUBLIC Eigen3::Eigen
+    $<IF:$<BOOL:$<TARGET_PROPERTY:SHARED_YAML>>,yaml-cpp,${YAML_CPP_STATIC_LIB}>)
 else()
   target_link_libraries(catamaran_core PUBLIC Eigen3::Eigen yaml-cpp)
 endif()
@@ -129,6 +132,18 @@ target_link_libraries(bag_recorder ${catkin_LIBRARIES})
 add_executable(autopilot_node src/nodes/autopilot_node.cpp src/ros/autopilot_node.cpp src/ros/autopilot_control.cpp)
 target_include_directories(autopilot_node PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(autopilot_node catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
+# The same five nodes as nodelets, for one process and zero-copy messages (nodelet_plugins.xml).
+# The static libraries it takes in are built position-independent for it.
+set_target_properties(catamaran_core catamaran_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(catamaran_nodelets SHARED src/nodelets/catamaran_nodelets.cpp
+  src/ros/sensor_node.cpp src/ros/sensor_publish.cpp src/ros/autopilot_node.cpp src/ros/autopilot_control.cpp)
+target_include_directories(catamaran_nodelets PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(catamaran_nodelets catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
+set_target_properties(catamaran_nodelets PROPERTIES SHARED_YAML ON)
+add_executable(nodelet_suite src/nodes/nodelet_suite.cpp)
+target_include_directories(nodelet_suite PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(nodelet_suite ${catkin_LIBRARIES})
+add_dependencies(nodelet_suite catamaran_nodelets)
 
 # ---------------------------------------------------------------------------------------------
 # Command-line tools (no ROS master needed).
@@ -174,9 +189,11 @@ endif()
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS simulate polar nomoto_fit dynamics_node actuator_node environment_node autopilot_node sensor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS simulate polar nomoto_fit nodelet_suite dynamics_node actuator_node environment_node autopilot_node sensor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(TARGETS catamaran_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)

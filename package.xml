@@ -30,6 +30,8 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>joint_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
@@ -37,4 +39,7 @@
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

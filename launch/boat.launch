@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- One boat in its own namespace: dynamics_node, actuator_node (rudders, wing sail, propellers:
+<!-- One boat in its own namespace (as processes, or nodelets:=true in one process): dynamics_node, actuator_node (rudders, wing sail, propellers:
      actuator_wrench and the joint states), environment_node (wind, current, waves and their
      loads on the hull) and the URDF on robot_state_publisher. Included by simulation.launch and
      two_boats.launch; /use_sim_time is set by the including file. -->
@@ -43,9 +43,16 @@
   <arg name="lockstep_autopilot" value="$(eval arg('autopilot') and arg('lockstep'))"/>
   <arg name="start_paused" default="false" doc="true: wait for ~pause false (a recorder's start gate)"/>
   <arg name="end_linger" default="0.0" doc="wall seconds the dynamics node stays after `duration` [s]"/>
+  <arg name="nodelets" default="false" doc="true: the nodes run as nodelets in one process (nodelet_suite), zero-copy"/>
+  <arg name="nodelet_threads" default="1" doc="worker threads of the nodelet suite's callbacks"/>
+  <arg name="exchange_period" default="0.0" doc="lockstep: state out and wrenches back every this [s]; 0 = every step"/>
+  <!-- With a longer exchange the state (odometry) comes at 1 / exchange_period: the sensors
+       sample it at that rate at most. -->
+  <arg name="exchanging" value="$(eval arg('lockstep') and float(arg('exchange_period')) > 0.0)"/>
+  <arg name="odom_rate" value="$(eval 1.0 / float(arg('exchange_period')) if arg('exchanging') else 100.0)"/>
 
   <group ns="$(arg ns)">
-    <node name="dynamics_node" pkg="catamaran_sim" type="dynamics_node" output="screen" required="true">
+    <group ns="dynamics_node">
       <param name="vessel" value="$(arg vessel)"/>
       <param name="step" value="$(arg step)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -59,20 +66,20 @@
       <param if="$(arg lockstep_autopilot)" name="lockstep_timeout" value="10.0"/>
       <param name="start_paused" value="$(arg start_paused)"/>
       <param name="end_linger" value="$(arg end_linger)"/>
-    </node>
+      <param if="$(arg exchanging)" name="exchange_period" value="$(arg exchange_period)"/>
+    </group>
 
     <param name="robot_description"
            command="$(find catamaran_sim)/scripts/make_urdf.py --prefix $(arg ns)/"/>
     <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
-    <node if="$(arg actuators)" name="actuator_node" pkg="catamaran_sim" type="actuator_node" output="screen">
+    <group if="$(arg actuators)" ns="actuator_node">
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="lockstep_environment" value="$(arg lockstep_environment)"/>
       <param if="$(arg lockstep_autopilot)" name="lockstep_command_period" value="$(arg control_period)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
-    </node>
-    <node if="$(arg environment)" name="environment_node" pkg="catamaran_sim" type="environment_node"
-          output="screen">
+    </group>
+    <group if="$(arg environment)" ns="environment_node">
       <rosparam command="load" file="$(arg environment_file)"/>
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
@@ -87,23 +94,43 @@
       <param if="$(eval arg('seed') != '')" name="wind/seed" value="$(arg seed)"/>
       <param if="$(eval arg('seed') != '')" name="current/seed" value="$(arg seed)"/>
       <param if="$(eval arg('seed') != '')" name="waves/seed" value="$(arg seed)"/>
-    </node>
-    <node if="$(arg autopilot)" name="autopilot_node" pkg="catamaran_sim" type="autopilot_node" output="screen"
-          required="$(arg autopilot_exit_when_done)">
+    </group>
+    <group if="$(arg autopilot)" ns="autopilot_node">
       <rosparam command="load" file="$(arg course)"/>
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="control_period" value="$(arg control_period)"/>
       <param name="exit_when_done" value="$(arg autopilot_exit_when_done)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
-    </node>
+    </group>
     <!-- IMU, GNSS and masthead anemometer from the truth; in lockstep each odometry waits for
          the accel (and, with the environment, the wind) of its stamp. -->
-    <node if="$(arg sensors)" name="sensor_node" pkg="catamaran_sim" type="sensor_node" output="screen">
+    <group if="$(arg sensors)" ns="sensor_node">
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="lockstep_wind" value="$(arg lockstep_environment)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
       <param if="$(eval arg('seed') != '')" name="seed" value="$(arg seed)"/>
+      <param if="$(arg exchanging)" name="odom_rate" value="$(arg odom_rate)"/>
+      <param if="$(arg exchanging)" name="imu/rate" value="$(eval min(50.0, arg('odom_rate')))"/>
+    </group>
+    <!-- The nodes, with the parameters above in their private namespaces: each its own
+         process, or (nodelets:=true) all nodelets of one process, nodelet_suite. -->
+    <group unless="$(arg nodelets)">
+      <node name="dynamics_node" pkg="catamaran_sim" type="dynamics_node" output="screen" required="true"/>
+      <node if="$(arg actuators)" name="actuator_node" pkg="catamaran_sim" type="actuator_node" output="screen"/>
+      <node if="$(arg environment)" name="environment_node" pkg="catamaran_sim" type="environment_node"
+            output="screen"/>
+      <node if="$(arg autopilot)" name="autopilot_node" pkg="catamaran_sim" type="autopilot_node" output="screen"
+            required="$(arg autopilot_exit_when_done)"/>
+      <node if="$(arg sensors)" name="sensor_node" pkg="catamaran_sim" type="sensor_node" output="screen"/>
+    </group>
+    <node if="$(arg nodelets)" name="nodelet_suite" pkg="catamaran_sim" type="nodelet_suite" output="screen"
+          required="true">
+      <param name="actuators" value="$(arg actuators)"/>
+      <param name="environment" value="$(arg environment)"/>
+      <param name="sensors" value="$(arg sensors)"/>
+      <param name="autopilot" value="$(arg autopilot)"/>
+      <param name="num_worker_threads" value="$(arg nodelet_threads)"/>
     </node>
     <!-- Without the actuator node, zero joint states keep the rudder and sail links in tf. -->
     <node unless="$(arg actuators)" name="joint_state_publisher" pkg="joint_state_publisher"

@@ -24,6 +24,10 @@
   <arg name="record" default="false" doc="record the namespace's topics, tf and /clock to `bag`"/>
   <arg name="bag" default="$(optenv HOME /tmp)/catamaran_sim.bag" doc="bag file written when record:=true"/>
   <arg name="step" default="0.01" doc="integration step [s]"/>
+  <arg name="nodelets" default="false" doc="true: the nodes run as nodelets of one process (zero-copy messages)"/>
+  <arg name="nodelet_threads" default="1" doc="worker threads for the nodelets' callbacks"/>
+  <arg name="exchange_period" default="0.0"
+       doc="lockstep: the nodes exchange state and wrenches every this [s], holding the wrenches in between; 0 = every step"/>
   <arg name="x" default="0.0" doc="initial east position in world [m]"/>
   <arg name="y" default="0.0" doc="initial north position in world [m]"/>
   <arg name="yaw" default="1.5707963267948966" doc="initial ROS yaw [rad]; pi/2 = heading north"/>
@@ -53,6 +57,9 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="owns_clock" value="true"/>
     <arg name="step" value="$(arg step)"/>
+    <arg name="exchange_period" value="$(arg exchange_period)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
+    <arg name="nodelet_threads" value="$(arg nodelet_threads)"/>
     <arg name="x" value="$(arg x)"/>
     <arg name="y" value="$(arg y)"/>
     <arg name="yaw" value="$(arg yaw)"/>

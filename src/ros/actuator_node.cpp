@@ -45,7 +45,7 @@ bool WarnThrottle::due() {
 }
 
 ActuatorNode::ActuatorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), name_(ros::this_node::getName()) {}
+    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {}
 
 bool ActuatorNode::readParams() {
   ParamReader r(pnh_);
@@ -57,6 +57,9 @@ bool ActuatorNode::readParams() {
   const double command_period = r.number("lockstep_command_period", 0.0, 0.0, 3600.0, "s");
   command_period_ns_ = std::llround(command_period * 1e9);
   propellers_enabled_ = r.boolean("propellers_enabled", false);
+  // joint_states feed robot_state_publisher, which asks the master for tf_prefix at every
+  // message: at every odometry of a fast lockstep run it kept the master 40 % busy.
+  joint_state_period_ = 1.0 / r.number("joint_state_rate", 20.0, 0.0, 1000.0, "Hz", true);
   const std::string prefix = r.text("frame_prefix", "");
   world_frame_ = r.text("world_frame", "world");
   base_frame_ = prefix + r.text("base_frame", "base_link");

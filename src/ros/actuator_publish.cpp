@@ -18,7 +18,7 @@ void ActuatorNode::publish(const ros::Time& stamp, const ActuatorLoads& l) {
   w.header.stamp = stamp;
   w.header.frame_id = base_frame_;
   w.wrench = wrenchFrdToMsg(l.total);
-  wrench_pub_.publish(w);
+  publishShared(wrench_pub_, w);
 
   catamaran_sim::ActuatorState s;
   s.header = w.header;
@@ -48,14 +48,19 @@ void ActuatorNode::publish(const ros::Time& stamp, const ActuatorLoads& l) {
   s.failsafe = failsafe_;
   s.rejected_commands = static_cast<uint32_t>(rejected_);
   s.saturated_commands = static_cast<uint32_t>(saturated_);
-  state_pub_.publish(s);
+  publishShared(state_pub_, s);
 
   // URDF joints about +z up: positive moves the trailing edge to starboard, as the command.
+  // At ~joint_state_rate (sim time), and again whenever time went back (a reset).
+  if (have_joints_ && stamp >= joints_time_ && (stamp - joints_time_).toSec() < joint_state_period_ - 1e-9)
+    return;
+  have_joints_ = true;
+  joints_time_ = stamp;
   sensor_msgs::JointState j;
   j.header.stamp = stamp;
   j.name = {"rudder_port_joint", "rudder_starboard_joint", "sail_joint"};
   j.position = {rudder_, rudder_, sail_};
-  joints_pub_.publish(j);
+  publishShared(joints_pub_, j);
 }
 
 void ActuatorNode::publishDiagnostics() {
@@ -97,7 +102,7 @@ void ActuatorNode::publishDiagnostics() {
   addValue(s, "propellers", propellers_enabled_ ? "enabled" : "disabled");
   addValue(s, "last problem", last_problem_.empty() ? "none" : last_problem_);
   arr.status.push_back(s);
-  diag_pub_.publish(arr);
+  publishShared(diag_pub_, arr);
 }
 
 }  // namespace ros_glue

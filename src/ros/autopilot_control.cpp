@@ -119,10 +119,10 @@ void AutopilotNode::tick(const ros::Time& t, const sensor_msgs::Imu& imu) {
   c.header.frame_id = base_frame_;
   c.rudder_angle = rudder;
   c.sail_angle = sail;
-  cmd_pub_.publish(c);
+  publishShared(cmd_pub_, c);
   std_msgs::Float64 setpoint;
   setpoint.data = heading_setpoint_;
-  setpoint_pub_.publish(setpoint);
+  publishShared(setpoint_pub_, setpoint);
   if (!done_ && t.toSec() - last_progress_ >= kProgressPeriod) {
     last_progress_ = t.toSec();
     ROS_INFO("%s: progress: t = %.0f s, sailing to mark %zu of %zu, %.0f m sailed", name_.c_str(), t.toSec(),

@@ -26,7 +26,7 @@ void bounded(Deque& d) {
 }  // namespace
 
 AutopilotNode::AutopilotNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), name_(ros::this_node::getName()) {}
+    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {}
 
 bool AutopilotNode::readParams() {
   ParamReader r(pnh_);
@@ -218,7 +218,7 @@ void AutopilotNode::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
       c.header.frame_id = base_frame_;
       c.rudder_angle = last_rudder_;
       c.sail_angle = last_sail_;
-      cmd_pub_.publish(c);
+      publishShared(cmd_pub_, c);
     }
     return;
   }

@@ -26,6 +26,7 @@
 
 #include "catamaran_sim/model/autopilot.h"
 #include "catamaran_sim/model/autopilot_guidance.h"
+#include "catamaran_sim/ros/msg_conversions.h"
 
 namespace catamaran_sim {
 namespace ros_glue {

@@ -21,7 +21,7 @@ constexpr double kWarnPeriod = 2.0;  // [s] wall, between warnings about rejecte
 }
 
 DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), name_(ros::this_node::getName()) {
+    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {
   nh_.setCallbackQueue(&queue_);
   pnh_.setCallbackQueue(&queue_);
 }
@@ -39,6 +39,9 @@ bool DynamicsNode::readParams() {
   publish_clock_ = r.boolean("publish_clock", true);
   const double publish_rate = r.number("publish_rate", 100.0, 0.0, 1e6, "Hz", true);
   const double forces_rate = r.number("forces_rate", 20.0, 0.0, 1e6, "Hz", true);
+  // Lockstep exchange: the state goes out and the answers come back every exchange_period;
+  // the wrenches and the current are held in between (0 = at every publish step).
+  const double exchange_period = r.number("exchange_period", 0.0, 0.0, 3600.0, "s");
   duration_ = r.number("duration", 0.0, 0.0, 1e9, "s");
   end_linger_ = r.number("end_linger", 0.0, 0.0, 60.0, "s (wall)");
   const std::string prefix = r.text("frame_prefix", "");
@@ -58,16 +61,27 @@ bool DynamicsNode::readParams() {
     if (f->empty() || f->find(' ') != std::string::npos)
       r.problems().add("frame name", "'" + *f + "'", "must be non-empty, without spaces");
 
-  // Rates must divide the step: publish every N steps exactly.
-  const auto everyOf = [&](const char* key, double rate) {
-    const double n = 1.0 / (rate * step_);
+  // Rates and periods must divide into steps: publish every N steps exactly.
+  const auto stepsOf = [&](const char* key, double value, double period, const char* rule) {
+    const double n = period / step_;
     const long ni = std::lround(n);
     if (std::isfinite(n) && (ni < 1 || std::abs(n - ni) > 1e-9 * n))
-      r.problems().add(pnh_.resolveName(key), model::formatNumber(rate),
-                       "1 / (rate x step) must be a whole number of steps >= 1");
+      r.problems().add(pnh_.resolveName(key), model::formatNumber(value), rule);
     return static_cast<int>(std::max(1L, ni));
   };
+  const auto everyOf = [&](const char* key, double rate) {
+    return stepsOf(key, rate, 1.0 / rate, "1 / (rate x step) must be a whole number of steps >= 1");
+  };
   publish_every_ = everyOf("publish_rate", publish_rate);
+  if (exchange_period > 0.0) {
+    if (!lockstep_)
+      r.problems().add(pnh_.resolveName("exchange_period"), model::formatNumber(exchange_period),
+                       "applies in lockstep only: set ~lockstep true, or exchange_period 0");
+    // In lockstep the state is published when it is exchanged: odometry, tf, accel and /clock
+    // every exchange_period, and the peers answer each odometry message.
+    publish_every_ = stepsOf("exchange_period", exchange_period, exchange_period,
+                             "exchange_period / step must be a whole number of steps >= 1");
+  }
   forces_every_ = everyOf("forces_rate", forces_rate);
   for (HeldInput* in : inputs_)
     for (const auto& n : required) in->required_in_lockstep |= (n == in->name);
@@ -239,7 +253,7 @@ void DynamicsNode::waitForLockstepInputs() {
   for (;;) {
     bool all = true;
     for (const HeldInput* in : inputs_) all = all && arrived(in);
-    if (all || !ros::ok()) return;
+    if (all || !running()) return;
     const ros::WallTime now = ros::WallTime::now();
     if (now >= deadline) break;
     if (starting && now >= resend) {
@@ -259,12 +273,12 @@ void DynamicsNode::waitForLockstepInputs() {
 
 void DynamicsNode::waitUntilDue() {
   if (!publish_clock_) {  // follow another node's /clock: step k -> k+1 once it shows t_k
-    while (ros::ok() && clock_in_ < simTime()) queue_.callAvailable(ros::WallDuration(0.01));
+    while (running() && clock_in_ < simTime()) queue_.callAvailable(ros::WallDuration(0.01));
     return;
   }
   if (rtf_ <= 0.0) return;
   const ros::WallTime due = anchor_wall_ + ros::WallDuration((k_ - anchor_k_) * step_ / rtf_);
-  for (ros::WallTime now = ros::WallTime::now(); now < due && ros::ok(); now = ros::WallTime::now())
+  for (ros::WallTime now = ros::WallTime::now(); now < due && running(); now = ros::WallTime::now())
     queue_.callAvailable(due - now);
 }
 
@@ -272,7 +286,7 @@ int DynamicsNode::run() {
   anchor_wall_ = stats_wall_ = ros::WallTime::now();
   const ros::WallTime start = anchor_wall_;
   const uint64_t end_k = duration_ > 0 ? static_cast<uint64_t>(std::llround(duration_ / step_)) : 0;
-  while (ros::ok() && (end_k == 0 || k_ < end_k)) {
+  while (running() && (end_k == 0 || k_ < end_k)) {
     queue_.callAvailable();
     publishDiagnostics();
     if (paused_ || failed_) {
@@ -283,10 +297,10 @@ int DynamicsNode::run() {
     if (k_ % publish_every_ == 0) {
       publishState();
       if (lockstep_) waitForLockstepInputs();
-    } else if (publish_clock_) {
+    } else if (publish_clock_ && !lockstep_) {  // in lockstep the clock moves at exchanges
       rosgraph_msgs::Clock c;
       c.clock = simTime();
-      clock_pub_.publish(c);
+      publishShared(clock_pub_, c);
     }
     const model::StateVector before = x_;
     model::step(*model_, integrator_, attitude_, currentInputs(), step_, x_);
@@ -307,7 +321,7 @@ int DynamicsNode::run() {
     // Stay a while so that subscribers (a bag recorder) receive the last messages before
     // the launch shuts down with this required node.
     for (const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(end_linger_);
-         ros::ok() && ros::WallTime::now() < until;)
+         running() && ros::WallTime::now() < until;)
       queue_.callAvailable(ros::WallDuration(0.01));
   }
   const double wall = (ros::WallTime::now() - start).toSec();

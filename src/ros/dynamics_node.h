@@ -15,6 +15,7 @@
 
 #include "catamaran_sim/Reset.h"
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,8 +43,12 @@ class DynamicsNode {
   /// \brief Reads and checks every parameter and the vessel file; false (after logging every
   /// problem) if anything is wrong.
   bool init();
-  /// \brief Runs until shutdown or `duration`; returns the process exit code.
+  /// \brief Runs until shutdown, requestStop() or `duration`; returns the process exit code.
   int run();
+  /// \brief Makes run() return soon (from another thread: a nodelet being unloaded).
+  void requestStop() { stop_ = true; }
+  /// \brief The queue whose callbacks run() serves between steps (its own thread's).
+  ros::CallbackQueue& callbackQueue() { return queue_; }
 
  private:
   // set-up and inputs (dynamics_node.cpp)
@@ -63,6 +68,7 @@ class DynamicsNode {
   void publishState();
   void publishForces(const model::HullForces& f, const ros::Time& stamp);
   void publishDiagnostics(bool force = false);
+  bool running() const { return ros::ok() && !stop_; }
   ros::Time simTime() const { return ros::Time().fromNSec(k_ * step_ns_); }
   Eigen::Quaterniond attitudeNedFrd() const;
 
@@ -78,7 +84,7 @@ class DynamicsNode {
   bool lockstep_ = false;
   double lockstep_timeout_ = 1.0;   ///< [s] wall
   bool publish_clock_ = true;
-  int publish_every_ = 1;           ///< odom/tf/accel every N steps
+  int publish_every_ = 1;           ///< odom/tf/accel every N steps (lockstep: every exchange)
   int forces_every_ = 5;            ///< forces every N steps
   double duration_ = 0.0;           ///< [s] sim; 0 = run until shut down
   double end_linger_ = 0.0;  ///< wall time to keep serving after the end of `duration` [s]
@@ -90,6 +96,7 @@ class DynamicsNode {
   std::unique_ptr<model::VesselModel> model_;
   model::StateVector x_, x0_;
   uint64_t k_ = 0;                  ///< steps done; sim time = k step
+  std::atomic<bool> stop_{false};
   bool paused_ = false;
   bool failed_ = false;             ///< the state went non-finite: integration stopped
   std::string last_problem_;

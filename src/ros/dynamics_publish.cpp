@@ -51,7 +51,7 @@ void DynamicsNode::publishState() {
   if (publish_clock_) {
     rosgraph_msgs::Clock c;
     c.clock = stamp;
-    clock_pub_.publish(c);
+    publishShared(clock_pub_, c);
   }
   const Eigen::Vector3d p_ned = x_.segment<3>(model::kPos);
   const model::Vec6 nu = x_.segment<6>(model::kNu);
@@ -61,7 +61,7 @@ void DynamicsNode::publishState() {
   odom.child_frame_id = base_frame_;
   odom.pose.pose = poseToMsg(p_ned, attitudeNedFrd());
   odom.twist.twist = twistToMsg(nu);
-  odom_pub_.publish(odom);
+  publishShared(odom_pub_, odom);
   geometry_msgs::TransformStamped tf;
   tf.header = odom.header;
   tf.child_frame_id = base_frame_;
@@ -87,7 +87,7 @@ void DynamicsNode::publishState() {
     a.header.frame_id = base_frame_;
     a.accel.linear = toMsg(frames::frdToFlu(Eigen::Vector3d(dx.segment<3>(model::kNu) + w.cross(v))));
     a.accel.angular = toMsg(frames::frdToFlu(Eigen::Vector3d(dx.segment<3>(model::kNu + 3))));
-    accel_pub_.publish(a);
+    publishShared(accel_pub_, a);
   }
   if (forces_due) publishForces(f, stamp);
 }
@@ -107,7 +107,7 @@ void DynamicsNode::publishForces(const model::HullForces& f, const ros::Time& st
   b.actuators = wrenchFrdToMsg(actuator_.value);
   b.disturbances = wrenchFrdToMsg(disturbance_.value);
   b.total = wrenchFrdToMsg(hull_total + f.propellers + f.external);
-  forces_pub_.publish(b);
+  publishShared(forces_pub_, b);
   const geometry_msgs::Wrench* parts[] = {&b.restoring, &b.payload, &b.damping, &b.crossflow, &b.coriolis,
                                           &b.keel, &b.actuators, &b.disturbances, &b.total};
   for (size_t i = 0; i < part_pubs_.size(); ++i) {
@@ -115,7 +115,7 @@ void DynamicsNode::publishForces(const model::HullForces& f, const ros::Time& st
     geometry_msgs::WrenchStamped w;
     w.header = b.header;
     w.wrench = *parts[i];
-    part_pubs_[i].publish(w);
+    publishShared(part_pubs_[i], w);
   }
 }
 
@@ -159,7 +159,7 @@ void DynamicsNode::publishDiagnostics(bool force) {
   }
   addValue(s, "last problem", last_problem_.empty() ? "none" : last_problem_);
   arr.status.push_back(s);
-  diag_pub_.publish(arr);
+  publishShared(diag_pub_, arr);
 }
 
 }  // namespace ros_glue

@@ -71,7 +71,7 @@ catamaran_sim::EnvironmentConfig toConfig(const model::EnvironmentParams& p) {
 }
 
 EnvironmentNode::EnvironmentNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), name_(ros::this_node::getName()) {}
+    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {}
 
 void EnvironmentNode::readEnvironmentParams(ParamReader& r) {
   model::EnvironmentParams& e = params_;

@@ -64,20 +64,20 @@ void EnvironmentNode::publish(const ros::Time& stamp, const BoatState& b, const 
   w.header.stamp = stamp;
   w.header.frame_id = base_frame_;
   w.wrench = wrenchFrdToMsg(s.disturbance());
-  wrench_pub_.publish(w);
+  publishShared(wrench_pub_, w);
 
   geometry_msgs::Vector3Stamped v;
   v.header.stamp = stamp;
   v.header.frame_id = world_frame_;
   v.vector = toMsg(frames::nedToEnu(Eigen::Vector3d(s.current_ned.x(), s.current_ned.y(), 0.0)));
-  current_pub_.publish(v);
+  publishShared(current_pub_, v);
   v.vector = toMsg(frames::nedToEnu(s.wind_ned));
-  wind_pub_.publish(v);
+  publishShared(wind_pub_, v);
 
   w.wrench = wrenchFrdToMsg(s.wind_on_hull);
-  wind_hull_pub_.publish(w);
+  publishShared(wind_hull_pub_, w);
   w.wrench = wrenchFrdToMsg(s.waves);
-  waves_wrench_pub_.publish(w);
+  publishShared(waves_wrench_pub_, w);
 
   const model::WaveParams& wp = env_->waves().params();
   catamaran_sim::SeaState sea;
@@ -96,7 +96,7 @@ void EnvironmentNode::publish(const ros::Time& stamp, const BoatState& b, const 
     sea.peak_encounter_frequency =
         model::encounterFrequency(omega, k, std::hypot(b.nu(0), b.nu(1)), wrap(chi - b.psi));
   }
-  sea_pub_.publish(sea);
+  publishShared(sea_pub_, sea);
 }
 
 void EnvironmentNode::publishMarkers(const ros::Time& stamp, const BoatState& b, const model::EnvironmentSample& s) {
@@ -147,7 +147,7 @@ void EnvironmentNode::publishMarkers(const ros::Time& stamp, const BoatState& b,
       }
   }
   arr.markers.push_back(sea);
-  markers_pub_.publish(arr);
+  publishShared(markers_pub_, arr);
 }
 
 void EnvironmentNode::publishDiagnostics() {
@@ -181,7 +181,7 @@ void EnvironmentNode::publishDiagnostics() {
   addValue(s, "windage", env_->windage() ? "yes" : "none in the vessel file");
   addValue(s, "last problem", last_problem_.empty() ? "none" : last_problem_);
   arr.status.push_back(s);
-  diag_pub_.publish(arr);
+  publishShared(diag_pub_, arr);
 }
 
 }  // namespace ros_glue

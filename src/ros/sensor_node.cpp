@@ -42,7 +42,7 @@ bool SensorClock::due(const ros::Time& t, int64_t half_odom_ns, uint64_t* n) {
 }
 
 SensorNode::SensorNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), name_(ros::this_node::getName()) {}
+    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {}
 
 bool SensorNode::readParams() {
   ParamReader r(pnh_);

@@ -58,7 +58,7 @@ void SensorNode::publishImu(const SensorTruth& s, uint64_t n) {
   diagonal(m.orientation_covariance, so, so, so);
   diagonal(m.angular_velocity_covariance, sg, sg, sg);
   diagonal(m.linear_acceleration_covariance, sa, sa, sa);
-  imu_pub_.publish(m);
+  publishShared(imu_pub_, m);
   ++imu_clock_.published;
 }
 
@@ -75,13 +75,13 @@ void SensorNode::publishGps(const SensorTruth& s, uint64_t n) {
   const double sh = gps_position_noise_[0].params().white_std, sv = gps_position_noise_[2].params().white_std;
   diagonal(fix.position_covariance, sh, sh, sv);  // ENU, as NavSatFix defines it
   fix.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
-  fix_pub_.publish(fix);
+  publishShared(fix_pub_, fix);
 
   geometry_msgs::TwistStamped vel;
   vel.header.stamp = s.stamp;
   vel.header.frame_id = world_frame_;  // ENU components, as a receiver's velocity over ground
   vel.twist.linear = toMsg(v);
-  vel_pub_.publish(vel);
+  publishShared(vel_pub_, vel);
   ++gps_clock_.published;
 }
 
@@ -97,7 +97,7 @@ void SensorNode::publishWind(const SensorTruth& s, uint64_t n) {
   m.header.stamp = s.stamp;
   m.header.frame_id = wind_frame_;
   m.vector = toMsg(Eigen::Vector3d(noisy * std::cos(angle), noisy * std::sin(angle), app.z()));
-  wind_pub_.publish(m);
+  publishShared(wind_pub_, m);
   ++wind_clock_.published;
 }
 
@@ -131,7 +131,7 @@ void SensorNode::publishDiagnostics() {
   }
   addValue(s, "last problem", last_problem_.empty() ? "none" : last_problem_);
   arr.status.push_back(s);
-  diag_pub_.publish(arr);
+  publishShared(diag_pub_, arr);
 }
 
 }  // namespace ros_glue

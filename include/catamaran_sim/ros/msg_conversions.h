@@ -9,6 +9,9 @@
 #include <geometry_msgs/Vector3.h>
 #include <geometry_msgs/Wrench.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/publisher.h>
+
+#include <boost/make_shared.hpp>
 
 #include <string>
 
@@ -43,6 +46,14 @@ bool allFinite(const geometry_msgs::Vector3& v);
 /// child_frame_id (when set) other than `world_frame` and `base_frame`.
 std::string odometryProblem(const nav_msgs::Odometry& m, const std::string& world_frame,
                             const std::string& base_frame);
+
+/// \brief Publishes a copy of `msg` held by a shared pointer: subscribers in the same process
+/// (nodelets) receive that pointer, never a serialised copy; others get it serialised as usual.
+/// Nothing is copied when no one subscribes.
+template <class M>
+void publishShared(const ros::Publisher& pub, const M& msg) {
+  if (pub.getNumSubscribers() > 0) pub.publish(boost::make_shared<M>(msg));
+}
 
 }  // namespace ros_glue
 }  // namespace catamaran_sim

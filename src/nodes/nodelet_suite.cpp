@@ -1,0 +1,53 @@
+// nodelet_suite: one process that loads the boat's nodes as nodelets (launch arg nodelets:=true).
+//
+// Messages between them are passed as shared pointers, never serialised, and no loader
+// processes are needed (each would be one more subscriber of /clock). The nodelets take their
+// parameters from their usual private namespaces (NS/dynamics_node/..., set by boat.launch), so
+// that a node behaves the same as a process or as a nodelet. The process offers the nodelet
+// manager's load/unload services, so that a user's own nodelet (an autopilot) can join it.
+//   ~dynamics, ~actuators, ~environment, ~sensors, ~autopilot (bool): which nodelets to load
+//   ~num_worker_threads (int, default 1): threads for the nodelets' callbacks
+//   ~single_thread (bool, default true): every nodelet's callbacks run on the dynamics node's
+//     stepping thread, between its steps (no thread switch in a lockstep exchange)
+#include <nodelet/loader.h>
+#include <ros/ros.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "nodelet_suite");
+  ros::NodeHandle pnh("~");
+  int threads = 1;
+  pnh.param("num_worker_threads", threads, 1);
+  if (threads < 1 || threads > 64) {
+    ROS_FATAL("%s: ~num_worker_threads = %d: must be in [1, 64]", ros::this_node::getName().c_str(), threads);
+    return 2;
+  }
+  pnh.setParam("num_worker_threads", threads);  // read by the loader
+  bool single = true;
+  pnh.param("single_thread", single, true);
+  pnh.setParam("single_thread", single);  // read by the nodelets
+  nodelet::Loader loader(pnh);
+  const std::vector<std::pair<std::string, std::string>> nodes = {
+      {"dynamics", "dynamics_node"},    {"actuators", "actuator_node"}, {"environment", "environment_node"},
+      {"sensors", "sensor_node"},       {"autopilot", "autopilot_node"}};
+  const std::vector<std::string> types = {"DynamicsNodelet", "ActuatorNodelet", "EnvironmentNodelet",
+                                          "SensorNodelet", "AutopilotNodelet"};
+  const nodelet::M_string remappings = ros::names::getRemappings();
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    bool wanted = false;
+    pnh.param(nodes[i].first, wanted, i == 0);
+    if (!wanted) continue;
+    const std::string name = ros::names::resolve(nodes[i].second);  // NS/dynamics_node, ...
+    if (!loader.load(name, "catamaran_sim/" + types[i], remappings, {})) {
+      ROS_FATAL("%s: could not load the nodelet %s (catamaran_sim/%s)", ros::this_node::getName().c_str(),
+                name.c_str(), types[i].c_str());
+      return 2;
+    }
+  }
+  ros::spin();  // the nodelets' callbacks run on the loader's worker threads
+  loader.clear();
+  return 0;
+}
