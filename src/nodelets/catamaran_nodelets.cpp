@@ -8,6 +8,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <memory>
 #include <thread>
 
@@ -22,20 +24,24 @@ namespace ros_glue {
 
 namespace {
 // With ~single_thread (nodelet_suite's parameter, true by default) every nodelet's callbacks go
-// to the dynamics node's queue, which its stepping thread serves while it waits for answers:
-// a whole lockstep exchange (state -> wind -> wrenches -> state) then runs on one thread, with
-// no thread switch at all. The dynamics nodelet is loaded first and sets the queue.
-ros::CallbackQueue* g_dynamics_queue = nullptr;
-
+// to one queue that the dynamics node's stepping thread serves while it waits for answers: a
+// whole lockstep exchange (state -> wind -> wrenches -> state) then runs on one thread, with no
+// thread switch at all. The queue outlives every nodelet (their timers and subscriptions
+// remove themselves from it when they are destroyed).
 bool singleThread() {
   bool single = false;
   ros::param::param(ros::this_node::getName() + "/single_thread", single, false);
   return single;
 }
 
-/// \brief The nodelet's handle, on the dynamics node's queue when the suite asks for it.
+ros::CallbackQueue* suiteQueue() {
+  static ros::CallbackQueue queue;
+  return singleThread() ? &queue : nullptr;
+}
+
+/// \brief The nodelet's handle, on the suite's queue when the suite asks for it.
 ros::NodeHandle onSuiteQueue(ros::NodeHandle nh) {
-  if (g_dynamics_queue && singleThread()) nh.setCallbackQueue(g_dynamics_queue);
+  if (ros::CallbackQueue* q = suiteQueue()) nh.setCallbackQueue(q);
   return nh;
 }
 }  // namespace
@@ -59,29 +65,30 @@ class CallbackNodelet : public nodelet::Nodelet {
 class DynamicsNodelet : public nodelet::Nodelet {
  public:
   ~DynamicsNodelet() override {
+    stopping_ = true;
     if (node_) node_->requestStop();
     if (thread_.joinable()) thread_.join();
-    if (node_ && g_dynamics_queue == &node_->callbackQueue()) g_dynamics_queue = nullptr;
   }
 
  private:
   void onInit() override {
-    node_ = std::make_unique<DynamicsNode>(getNodeHandle(), getPrivateNodeHandle());
+    node_ = std::make_unique<DynamicsNode>(getNodeHandle(), getPrivateNodeHandle(), suiteQueue());
     if (!node_->init()) {
       NODELET_FATAL("%s: not started (see the problems above)", getName().c_str());
       node_.reset();
       return;
     }
-    g_dynamics_queue = &node_->callbackQueue();
     thread_ = std::thread([this] {
       const int code = node_->run();
-      // The run is over (its duration, or shutdown): end the manager as the process would end.
+      // A run of `duration` is over: end the process as dynamics_node would end, by the signal
+      // roslaunch would send (nodelet_suite then unloads every nodelet and shuts ROS down).
       if (code != 0) NODELET_ERROR("%s: ended with code %d", getName().c_str(), code);
-      ros::shutdown();
+      if (ros::ok() && !stopping_) std::raise(SIGINT);
     });
   }
   std::unique_ptr<DynamicsNode> node_;
   std::thread thread_;
+  std::atomic<bool> stopping_{false};
 };
 
 using ActuatorNodelet = CallbackNodelet<ActuatorNode>;

@@ -12,12 +12,24 @@
 #include <nodelet/loader.h>
 #include <ros/ros.h>
 
+#include <atomic>
+#include <csignal>
 #include <string>
 #include <utility>
 #include <vector>
 
+namespace {
+// SIGINT or SIGTERM (roslaunch), or SIGINT raised by the dynamics nodelet when its run of
+// `duration` is over: the nodelets are unloaded while ROS is still up (their timers need it),
+// then ROS shuts down.
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+}  // namespace
+
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "nodelet_suite");
+  ros::init(argc, argv, "nodelet_suite", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   ros::NodeHandle pnh("~");
   int threads = 1;
   pnh.param("num_worker_threads", threads, 1);
@@ -44,10 +56,13 @@ int main(int argc, char** argv) {
     if (!loader.load(name, "catamaran_sim/" + types[i], remappings, {})) {
       ROS_FATAL("%s: could not load the nodelet %s (catamaran_sim/%s)", ros::this_node::getName().c_str(),
                 name.c_str(), types[i].c_str());
+      loader.clear();
       return 2;
     }
   }
-  ros::spin();  // the nodelets' callbacks run on the loader's worker threads
+  // The nodelets' callbacks run on the loader's worker threads (or the dynamics thread).
+  while (!g_stop && ros::ok()) ros::WallDuration(0.02).sleep();
   loader.clear();
+  ros::shutdown();
   return 0;
 }

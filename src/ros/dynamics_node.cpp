@@ -20,10 +20,10 @@ namespace {
 constexpr double kWarnPeriod = 2.0;  // [s] wall, between warnings about rejected inputs
 }
 
-DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {
-  nh_.setCallbackQueue(&queue_);
-  pnh_.setCallbackQueue(&queue_);
+DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, ros::CallbackQueue* queue)
+    : nh_(nh), pnh_(pnh), queue_(queue ? queue : &own_queue_), name_(pnh.getNamespace()) {
+  nh_.setCallbackQueue(queue_);
+  pnh_.setCallbackQueue(queue_);
 }
 
 bool DynamicsNode::readParams() {
@@ -126,13 +126,16 @@ bool DynamicsNode::init() {
 }
 
 void DynamicsNode::setupRos() {
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 100);
-  accel_pub_ = nh_.advertise<geometry_msgs::AccelStamped>("accel", 100);
+  // Deep outgoing queues: a lockstep run as nodelets outpaces a slow remote subscriber (a
+  // Python test, a recorder) by thousands of messages, and none may be dropped.
+  constexpr uint32_t kStateQueue = 20000;
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", kStateQueue);
+  accel_pub_ = nh_.advertise<geometry_msgs::AccelStamped>("accel", kStateQueue);
   forces_pub_ = nh_.advertise<catamaran_sim::ForceBreakdown>("forces", 20);
   for (const char* part : {"restoring", "payload", "damping", "crossflow", "coriolis", "keel",
                            "actuators", "disturbances", "total"})
     part_pubs_.push_back(nh_.advertise<geometry_msgs::WrenchStamped>(std::string("forces/") + part, 20));
-  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
+  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", kStateQueue);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   subs_.push_back(nh_.subscribe<geometry_msgs::WrenchStamped>(
@@ -260,7 +263,7 @@ void DynamicsNode::waitForLockstepInputs() {
       publishState();
       resend = now + ros::WallDuration(0.2);
     }
-    queue_.callAvailable(std::min(deadline, resend) - now);
+    queue_->callAvailable(std::min(deadline, resend) - now);
   }
   for (HeldInput* in : inputs_) {
     if (arrived(in)) continue;
@@ -273,13 +276,13 @@ void DynamicsNode::waitForLockstepInputs() {
 
 void DynamicsNode::waitUntilDue() {
   if (!publish_clock_) {  // follow another node's /clock: step k -> k+1 once it shows t_k
-    while (running() && clock_in_ < simTime()) queue_.callAvailable(ros::WallDuration(0.01));
+    while (running() && clock_in_ < simTime()) queue_->callAvailable(ros::WallDuration(0.01));
     return;
   }
   if (rtf_ <= 0.0) return;
   const ros::WallTime due = anchor_wall_ + ros::WallDuration((k_ - anchor_k_) * step_ / rtf_);
   for (ros::WallTime now = ros::WallTime::now(); now < due && running(); now = ros::WallTime::now())
-    queue_.callAvailable(due - now);
+    queue_->callAvailable(due - now);
 }
 
 int DynamicsNode::run() {
@@ -287,10 +290,10 @@ int DynamicsNode::run() {
   const ros::WallTime start = anchor_wall_;
   const uint64_t end_k = duration_ > 0 ? static_cast<uint64_t>(std::llround(duration_ / step_)) : 0;
   while (running() && (end_k == 0 || k_ < end_k)) {
-    queue_.callAvailable();
+    queue_->callAvailable();
     publishDiagnostics();
     if (paused_ || failed_) {
-      queue_.callAvailable(ros::WallDuration(0.01));
+      queue_->callAvailable(ros::WallDuration(0.01));
       continue;
     }
     waitUntilDue();
@@ -322,7 +325,7 @@ int DynamicsNode::run() {
     // the launch shuts down with this required node.
     for (const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(end_linger_);
          running() && ros::WallTime::now() < until;)
-      queue_.callAvailable(ros::WallDuration(0.01));
+      queue_->callAvailable(ros::WallDuration(0.01));
   }
   const double wall = (ros::WallTime::now() - start).toSec();
   long rss_kb = 0;

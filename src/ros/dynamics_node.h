@@ -39,7 +39,10 @@ struct HeldInput {
 
 class DynamicsNode {
  public:
-  DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  /// \brief `queue`: the callback queue run() serves between steps; null = a queue of its own.
+  /// (The nodelet suite passes one that the other nodelets share: their callbacks then run on
+  /// the stepping thread.)
+  DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, ros::CallbackQueue* queue = nullptr);
   /// \brief Reads and checks every parameter and the vessel file; false (after logging every
   /// problem) if anything is wrong.
   bool init();
@@ -47,8 +50,6 @@ class DynamicsNode {
   int run();
   /// \brief Makes run() return soon (from another thread: a nodelet being unloaded).
   void requestStop() { stop_ = true; }
-  /// \brief The queue whose callbacks run() serves between steps (its own thread's).
-  ros::CallbackQueue& callbackQueue() { return queue_; }
 
  private:
   // set-up and inputs (dynamics_node.cpp)
@@ -73,7 +74,8 @@ class DynamicsNode {
   Eigen::Quaterniond attitudeNedFrd() const;
 
   ros::NodeHandle nh_, pnh_;
-  ros::CallbackQueue queue_;
+  ros::CallbackQueue own_queue_;
+  ros::CallbackQueue* queue_;  ///< own_queue_, or the one given (it outlives this node)
   std::string name_;
 
   // parameters

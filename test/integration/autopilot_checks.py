@@ -52,10 +52,13 @@ class AutopilotChecks(unittest.TestCase):
         def connected():
             _, subs, _ = master.getSystemState()
             s = dict(subs)
-            ap = NS + "/autopilot_node"
-            return (all(ap in s.get(NS + "/" + t, []) for t in ("imu", "gps/fix", "gps/vel", "wind_sensor")) and
-                    NS + "/actuator_node" in s.get(NS + "/cmd", []) and
-                    len(s.get(NS + "/odom", [])) >= 4)
+            suite = NS + "/nodelet_suite"  # nodelets:=true: every node is in that process
+
+            def has(topic, node):
+                return bool({NS + "/" + node, suite} & set(s.get(NS + "/" + topic, [])))
+            return (all(has(t, "autopilot_node") for t in ("imu", "gps/fix", "gps/vel", "wind_sensor")) and
+                    has("cmd", "actuator_node") and
+                    (len(s.get(NS + "/odom", [])) >= 4 or suite in s.get(NS + "/odom", [])))
 
         u.wait_for(connected, 30, "the sensor, autopilot and actuator nodes to connect")
         time.sleep(1.0)  # let the TCP connections settle before the first step
