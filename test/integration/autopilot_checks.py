@@ -140,7 +140,9 @@ class AutopilotChecks(unittest.TestCase):
         end = int(round(duration * 1e9))
         u.wait_for(lambda: end in self.odom, 10 * duration + 60, "odometry at t = %g s" % duration)
         snapshot = {str(k): odom_values(m) for k, m in list(self.odom.items()) if k <= end}
-        self.assertEqual(len(snapshot), end // 10_000_000 + 1)
+        # One odometry message per exchange (lockstep exchange_period; 0 = every 0.01 s step).
+        period_ns = int(round(float(rospy.get_param("~exchange_period", 0.0) or 0.01) * 1e9))
+        self.assertEqual(len(snapshot), end // period_ns + 1)
         with open(rospy.get_param("~out"), "w") as f:
             json.dump(snapshot, f)
 

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Timed runs of the whole node suite (BENCHMARKS.md, issue 7):
+#  1. real-time factor of the full suite in lockstep as fast as possible (dynamics, actuator,
+#     environment in a steady breeze, sensors, the example autopilot sailing the triangle), as
+#     processes and as nodelets, exchanging every step and every 0.05 s; resident memory of each
+#     process at the end of the run;
+#  2. in real time at 100 Hz (no lockstep), the odometry period seen by a subscriber
+#     (scripts/odom_period_probe.py): its deviation from 10 ms, median, 99th percentile and max.
+#   usage: [RUNS=3] [SIM_SECONDS=600] [JITTER_SECONDS=60] scripts/benchmark_suite.sh  (after setup.sh)
+set -euo pipefail
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+runs="${RUNS:-3}"
+sim_seconds="${SIM_SECONDS:-600}"
+jitter_seconds="${JITTER_SECONDS:-60}"
+export ROS_HOSTNAME=127.0.0.1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
+unset ROS_IP
+set +u; source "$here/_build/devel/setup.bash"; set -u
+breeze="$here/config/environment/steady_breeze.yaml"
+echo "== machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), $(date -u +%Y-%m-%dT%H:%MZ), git $(git -C "$here" rev-parse --short HEAD)"
+
+# The resident memory [kB] of every process of the launch (ours, robot_state_publisher).
+rss_of_nodes() {
+  for name in dynamics_node actuator_node environment_nod sensor_node autopilot_node nodelet_suite robot_state_pub; do
+    for p in $(pgrep -x "$name"); do
+      printf "%s=%s " "$name" "$(awk '/VmRSS/ {print $2}' /proc/$p/status 2>/dev/null)"
+    done
+  done
+}
+
+run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s]
+  local port=$((20000 + RANDOM % 20000)) log rss=""
+  export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$(mktemp -d)"
+  log="$ROS_HOME/launch.log"
+  roslaunch -p "$port" catamaran_sim simulation.launch lockstep:=true real_time_factor:=0 \
+    duration:="$sim_seconds" autopilot:=true environment_file:="$breeze" nodelets:="$1" \
+    exchange_period:="$2" >"$log" 2>&1 &
+  local launch=$!
+  # Resident memory near the end of the run (the processes exit with it).
+  while kill -0 $launch 2>/dev/null; do
+    grep -q "done:" "$log" 2>/dev/null && break
+    now="$(rss_of_nodes)"; [ -n "$now" ] && rss="$now"
+    sleep 0.5
+  done
+  wait $launch || true
+  sed -n 's/.*dynamics_node: done: /  /p' "$log" | sed 's/\x1b\[[0-9;]*m//g' | tr -d '\n'
+  echo "; RSS kB: $rss"
+  rm -rf "$ROS_HOME"
+}
+
+for nodelets in false true; do
+  for exchange in 0 0.05; do
+    echo "== full suite in lockstep as fast as possible, nodelets $nodelets, exchange_period $exchange s (0 = every 0.01 s step), $sim_seconds s"
+    for _ in $(seq "$runs"); do run_suite "$nodelets" "$exchange"; done
+  done
+done
+
+for nodelets in false true; do
+  echo "== real time at 100 Hz, nodelets $nodelets: odometry period deviation over $jitter_seconds s"
+  port=$((20000 + RANDOM % 20000))
+  export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$(mktemp -d)"
+  roslaunch -p "$port" catamaran_sim simulation.launch autopilot:=true environment_file:="$breeze" \
+    nodelets:="$nodelets" >"$ROS_HOME/launch.log" 2>&1 &
+  launch=$!
+  python3 "$here/scripts/odom_period_probe.py" --seconds "$jitter_seconds" --skip 5
+  kill -INT $launch; wait $launch || true
+  rm -rf "$ROS_HOME"
+done
