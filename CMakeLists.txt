@@ -125,7 +125,7 @@ add_executable(sensor_node src/nodes/sensor_node.cpp src/ros/sensor_node.cpp src
 target_include_directories(sensor_node PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(sensor_node catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
 # A recorder that loses no message of a faster-than-real-time run (scripts/record_run.py).
-add_executable(bag_recorder src/nodes/bag_recorder.cpp)
+add_executable(bag_recorder src/nodes/bag_recorder.cpp src/ros/bag_recorder.cpp)
 target_include_directories(bag_recorder PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(bag_recorder ${catkin_LIBRARIES})
 # The example autopilot (sensor topics in, cmd out); GeographicLib (above) for the GPS datum.
@@ -135,7 +135,7 @@ target_link_libraries(autopilot_node catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
 # The same five nodes as nodelets, for one process and zero-copy messages (nodelet_plugins.xml).
 # The static libraries it takes in are built position-independent for it.
 set_target_properties(catamaran_core catamaran_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(catamaran_nodelets SHARED src/nodelets/catamaran_nodelets.cpp
+add_library(catamaran_nodelets SHARED src/nodelets/catamaran_nodelets.cpp src/ros/bag_recorder.cpp
   src/ros/sensor_node.cpp src/ros/sensor_publish.cpp src/ros/autopilot_node.cpp src/ros/autopilot_control.cpp)
 target_include_directories(catamaran_nodelets PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(catamaran_nodelets catamaran_ros ${GEOGRAPHICLIB_LIBRARY})

@@ -15,4 +15,7 @@
   <class name="catamaran_sim/AutopilotNodelet" type="catamaran_sim::ros_glue::AutopilotNodelet" base_class_type="nodelet::Nodelet">
     <description>autopilot_node: the example heading, sail-trim and waypoint autopilot</description>
   </class>
+  <class name="catamaran_sim/BagRecorderNodelet" type="catamaran_sim::ros_glue::BagRecorderNodelet" base_class_type="nodelet::Nodelet">
+    <description>bag_recorder: every message of ~topics into the bag ~bag, losing none</description>
+  </class>
 </library>

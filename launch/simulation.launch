@@ -81,5 +81,6 @@
   <node if="$(arg record)" name="record" pkg="catamaran_sim" type="record_run.py" output="screen">
     <param name="bag" value="$(arg bag)"/>
     <param name="namespace" value="/$(arg ns)"/>
+    <param if="$(arg nodelets)" name="nodelet_manager" value="/$(arg ns)/nodelet_suite"/>
   </node>
 </launch>

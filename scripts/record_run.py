@@ -72,15 +72,32 @@ def main():
     recorder = rospy.get_namespace() + base  # the full name, as the master lists it
     rospy.set_param(recorder + "/topics", topics)
     rospy.set_param(recorder + "/bag", bag)
-    proc = subprocess.Popen(["rosrun", "catamaran_sim", "bag_recorder", "__name:=" + base])
+    manager = rospy.get_param("~nodelet_manager", "")
+    if manager:
+        # nodelets:=true: the recorder is a nodelet of the suite, on its stepping thread, so that
+        # it keeps pace with the run; the suite unloads it (closing the bag) when the run ends.
+        from nodelet.srv import NodeletLoad, NodeletUnload
+        rospy.wait_for_service(manager + "/load_nodelet", timeout)
+        r = rospy.ServiceProxy(manager + "/load_nodelet", NodeletLoad)(
+            recorder, "catamaran_sim/BagRecorderNodelet", [], [], [], "")
+        if not r.success:
+            raise SystemExit("record_run: %s could not load the recorder nodelet" % manager)
 
-    def stop(*_):
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-            proc.wait(timeout=30)
+        def stop(*_):
+            try:
+                rospy.ServiceProxy(manager + "/unload_nodelet", NodeletUnload)(recorder)
+            except (rospy.ServiceException, rospy.ROSException):
+                pass  # the suite has ended and unloaded it
+    else:
+        proc = subprocess.Popen(["rosrun", "catamaran_sim", "bag_recorder", "__name:=" + base])
+
+        def stop(*_):
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT)
+                proc.wait(timeout=30)
 
     rospy.on_shutdown(stop)
-    while not rospy.is_shutdown():
+    while not manager and not rospy.is_shutdown():
         _, subs = state(master)
         listened = {t for t, nodes in subs if recorder in nodes}
         missing = [t for t in topics if t not in listened]
@@ -97,7 +114,7 @@ def main():
         missing = unconnected(master, namespace, rospy.get_name())
         if not missing:
             break
-        if proc.poll() is not None or time.monotonic() > deadline:
+        if (not manager and proc.poll() is not None) or time.monotonic() > deadline:
             stop()
             raise SystemExit("record_run: not connected: %s" % ", ".join("%s <- %s" % m for m in missing[:10]))
         time.sleep(0.05)

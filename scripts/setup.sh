@@ -21,7 +21,7 @@ PACKAGES=(
   libdiagnostic-updater-dev libnodeletlib-dev libnodeletlib-tools libnodelet-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libgeographiclib-dev libmessage-filters-dev libstd-srvs-dev librosbag-storage-dev libtopic-tools-dev
-  python3-std-srvs python3-diagnostic-msgs
+  python3-std-srvs python3-diagnostic-msgs python3-nodelet
 )
 GUI_PACKAGES=(rviz xvfb xauth mesa-utils imagemagick)
 if [ "${1:-}" = "--gui" ]; then PACKAGES+=("${GUI_PACKAGES[@]}"); fi

@@ -1,4 +1,4 @@
-// The five nodes as nodelets: loaded into one nodelet manager, they pass messages as shared
+// The five nodes and the bag recorder as nodelets: loaded into one nodelet manager, they pass messages as shared
 // pointers without serialising them (launch arg nodelets:=true; README "Nodelets").
 //
 // Each nodelet builds the same node class as its executable (src/nodes/), with the nodelet's
@@ -15,6 +15,7 @@
 
 #include "../ros/actuator_node.h"
 #include "../ros/autopilot_node.h"
+#include "../ros/bag_recorder.h"
 #include "../ros/dynamics_node.h"
 #include "../ros/environment_node.h"
 #include "../ros/sensor_node.h"
@@ -95,6 +96,7 @@ using ActuatorNodelet = CallbackNodelet<ActuatorNode>;
 using EnvironmentNodelet = CallbackNodelet<EnvironmentNode>;
 using SensorNodelet = CallbackNodelet<SensorNode>;
 using AutopilotNodelet = CallbackNodelet<AutopilotNode>;
+using BagRecorderNodelet = CallbackNodelet<BagRecorder>;
 
 }  // namespace ros_glue
 }  // namespace catamaran_sim
@@ -104,3 +106,4 @@ PLUGINLIB_EXPORT_CLASS(catamaran_sim::ros_glue::ActuatorNodelet, nodelet::Nodele
 PLUGINLIB_EXPORT_CLASS(catamaran_sim::ros_glue::EnvironmentNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(catamaran_sim::ros_glue::SensorNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(catamaran_sim::ros_glue::AutopilotNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(catamaran_sim::ros_glue::BagRecorderNodelet, nodelet::Nodelet)

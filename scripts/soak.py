@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""The soak (issue 7, BENCHMARKS.md; not part of CI): SIM_HOURS (24) simulated hours in
+lockstep as fast as possible with every node (dynamics, actuator, environment in a gusty
+breeze with waves, sensors, the example autopilot) and a bag recording (record:=true).
+Checks, and exits non-zero if one fails:
+  - resident memory: every process's VmRSS, sampled every 5 wall seconds, grows by at most
+    1 MB (1024 kB) from its value one wall minute into the run to the end;
+  - the bag holds every message: per topic answered at each exchange (odom, clock, accel,
+    actuator_wrench, actuator_state, disturbance_wrench, current, wind, waves) exactly
+    duration / exchange + 1, forces at 20 Hz;
+  - no drift of sim time against step count: the odometry stamps are exactly k x exchange
+    for k = 0..N, and the dynamics node's last line gives steps x step = duration.
+  usage: soak.py [--hours H] [--nodelets] [--exchange S] [--bag PATH]   (after scripts/setup.sh)"""
+import argparse
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import rosbag
+
+NAMES = ("dynamics_node", "actuator_node", "environment_nod", "sensor_node", "autopilot_node",
+         "nodelet_suite", "robot_state_pub", "bag_recorder")
+PER_EXCHANGE = ("/catamaran/odom", "/clock", "/catamaran/accel", "/catamaran/actuator_wrench",
+                "/catamaran/actuator_state", "/catamaran/disturbance_wrench", "/catamaran/current",
+                "/catamaran/wind", "/catamaran/waves")
+
+
+def rss_by_process():
+    out = {}
+    for name in NAMES:
+        r = subprocess.run(["pgrep", "-x", name], stdout=subprocess.PIPE, text=True)
+        for pid in r.stdout.split():
+            try:
+                with open("/proc/%s/status" % pid) as f:
+                    kb = next(int(line.split()[1]) for line in f if line.startswith("VmRSS"))
+                out["%s[%s]" % (name, pid)] = kb
+            except (OSError, StopIteration):
+                pass
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--hours", type=float, default=float(os.environ.get("SIM_HOURS", "24")))
+    ap.add_argument("--nodelets", action="store_true")
+    ap.add_argument("--exchange", type=float, default=0.05, help="lockstep exchange_period [s]")
+    ap.add_argument("--bag", default="/tmp/catamaran_soak.bag")
+    a = ap.parse_args()
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    duration = a.hours * 3600.0
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)
+    log_path = a.bag + ".log"
+    cmd = ["roslaunch", "-p", str(port), "catamaran_sim", "simulation.launch", "lockstep:=true",
+           "real_time_factor:=0", "duration:=%g" % duration, "autopilot:=true", "record:=true",
+           "bag:=" + a.bag, "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
+           "environment_file:=" + os.path.join(root, "config", "environment", "breeze.yaml")]
+    print("soak: " + " ".join(cmd), flush=True)
+    wall0 = time.monotonic()
+    with open(log_path, "w") as log:
+        launch = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
+        baseline, last, samples = None, {}, 0
+        while launch.poll() is None:
+            time.sleep(5.0)
+            now = rss_by_process()
+            if not now:
+                continue
+            samples += 1
+            if baseline is None and time.monotonic() - wall0 >= 60.0:
+                baseline = dict(now)
+            if len(now) >= len(last) or not last:
+                last = now
+            if samples % 60 == 0:
+                print("soak: %.0f s wall, RSS kB %s" % (time.monotonic() - wall0, now), flush=True)
+    wall = time.monotonic() - wall0
+    text = open(log_path).read()
+    done = re.findall(r"dynamics_node: done: (\d+) steps \(([\d.]+) s simulated\) in ([\d.]+) s wall: "
+                      r"(\d+) steps/s, real-time factor ([\d.]+)", text)
+    failures = []
+    if not done:
+        failures.append("no 'done' line from the dynamics node (see %s)" % log_path)
+    else:
+        steps, simulated, node_wall, rate, rtf = done[-1]
+        print("soak: %s steps, %s s simulated, %s s wall (real-time factor %s); whole launch %.0f s wall"
+              % (steps, simulated, node_wall, rtf, wall))
+        if abs(int(steps) * 0.01 - duration) > 1e-6 or abs(float(simulated) - duration) > 1e-3:
+            failures.append("steps x step = %.6f s, simulated %s s, duration %.0f s" % (int(steps) * 0.01, simulated, duration))
+    growth = {k: last.get(k, v) - v for k, v in (baseline or {}).items()}
+    print("soak: resident memory one minute in %s; at the end %s; growth kB %s" % (baseline, last, growth))
+    if baseline is None:
+        failures.append("the run ended within a minute: no memory baseline")
+    for k, g in growth.items():
+        if g > 1024:
+            failures.append("%s grew by %d kB" % (k, g))
+    n = int(round(duration / a.exchange)) + 1
+    with rosbag.Bag(a.bag) as bag:
+        info = bag.get_type_and_topic_info().topics
+        counts = {t: info[t].message_count for t in info}
+        for t in PER_EXCHANGE + ("/catamaran/forces",):
+            print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), n))
+            if counts.get(t, 0) != n:
+                failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), n))
+        period_ns = int(round(a.exchange * 1e9))
+        k, bad = 0, 0
+        for _, m, _ in bag.read_messages(topics=["/catamaran/odom"]):
+            bad += m.header.stamp.to_nsec() != k * period_ns
+            k += 1
+        print("soak: %d odometry stamps, %d not at k x %.3f s; %d messages in all, bag %.2f GB"
+              % (k, bad, a.exchange, sum(counts.values()), os.path.getsize(a.bag) / 1e9))
+        if bad:
+            failures.append("%d odometry stamps off k x exchange_period" % bad)
+    if failures:
+        print("soak: FAILED: " + "; ".join(failures))
+        return 1
+    print("soak: passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,40 @@
+/// \file bag_recorder.h
+/// \brief Writes every message of the topics ~topics to the bag ~bag, losing none (the
+/// bag_recorder node, and the BagRecorderNodelet of the nodelet suite; scripts/record_run.py).
+///
+/// rosbag record holds 100 messages per topic and handles none before sim time is non-zero, so
+/// a simulation running faster than real time outruns it. This recorder subscribes with a queue
+/// of ~queue_size messages per topic (default 1e6) from the moment it starts, and writes each
+/// message stamped with the sim time it arrived at (at least 1 ns: a bag cannot hold time 0).
+/// As a nodelet of the suite it runs on the stepping thread, so that it keeps pace with any run.
+#pragma once
+
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+
+#include <string>
+#include <vector>
+
+namespace catamaran_sim {
+namespace ros_glue {
+
+class BagRecorder {
+ public:
+  BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  ~BagRecorder();
+  /// \brief Reads the parameters, opens the bag, subscribes; false (logged) on a problem.
+  bool init();
+  /// \brief Process exit code after a failed init(): 1 if the bag could not be opened, else 2.
+  int failureCode() const { return open_failed_ ? 1 : 2; }
+
+ private:
+  ros::NodeHandle nh_, pnh_;
+  std::string name_, path_;
+  rosbag::Bag bag_;
+  bool open_ = false, open_failed_ = false;
+  unsigned long written_ = 0;
+  std::vector<ros::Subscriber> subs_;
+};
+
+}  // namespace ros_glue
+}  // namespace catamaran_sim
