@@ -37,6 +37,9 @@ set_tests_properties(core_include_check_rejects_ros_header PROPERTIES
 # Frame conversions (ROS glue; no master needed).
 catkin_add_gtest(test_frame_conversions unit/test_frame_conversions.cpp)
 target_link_libraries(test_frame_conversions catamaran_ros gtest_main)
+# The checks of received messages, field by field (no master needed).
+catkin_add_gtest(test_input_checks unit/test_input_checks.cpp)
+target_link_libraries(test_input_checks catamaran_ros gtest_main)
 
 # rostests (each starts its own master; run one at a time, see scripts/test.sh).
 find_package(rostest REQUIRED)

@@ -13,11 +13,11 @@ void WindParams::validate(Problems& p, const std::string& k) const {
   p.requireRange(k + "direction_from_deg", direction_from_deg, -360.0, 360.0, "deg");
   p.requireRange(k + "reference_height", reference_height, 0.5, 100.0, "m");
   p.requireRange(k + "roughness_length", roughness_length, 1e-6, 0.1, "m");
-  if (!gusts) return;
+  // Checked with gusts false too: a value out of range is a mistake even where it has no effect.
   p.requireRange(k + "gust_components", gust_components, 1, 4096, "harmonics");
   p.requireRange(k + "direction_std_deg", direction_std_deg, 0.0, 90.0, "deg");
   p.requireRange(k + "direction_time_constant", direction_time_constant, 1.0, 1e5, "s");
-  if (speed == 0.0)
+  if (gusts && speed == 0.0)
     p.add(k + "gusts", "true",
           "the gust spectrum scales with the mean speed and has no energy at wind.speed = 0: "
           "set a speed > 0 [m/s] or gusts false");

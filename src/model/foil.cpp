@@ -115,10 +115,10 @@ void FoilParams::validate(Problems& p, const std::string& k) const {
   p.requireRange(k + "parasitic_drag_area", parasitic_drag_area, 0.0, 100.0, "m^2");
   for (int i = 0; i < 3; ++i)
     p.requireRange(k + "position[" + std::to_string(i) + "]", position(i), -50.0, 50.0, "m");
-  if (section == "sinusoidal") {
-    p.requireRange(k + "k1", k1, 0.0, 5.0, "-", true);
-    p.requireRange(k + "cd0", cd0, 0.0, 1.0, "-");
-  }
+  // The sinusoidal model's coefficients: checked for a tabulated section too, where they have
+  // no effect, since a value out of range is a mistake all the same.
+  p.requireRange(k + "k1", k1, 0.0, 5.0, "-", true);
+  p.requireRange(k + "cd0", cd0, 0.0, 1.0, "-");
 }
 
 Foil::Foil(const FoilParams& p, std::shared_ptr<const Polar> polar, double rho)

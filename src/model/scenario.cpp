@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "catamaran_sim/model/environment_config.h"
+#include "catamaran_sim/model/input_limits.h"
 #include "catamaran_sim/model/propellers.h"
 #include "catamaran_sim/model/vessel_config.h"
 #include "catamaran_sim/model/yaml_reader.h"
@@ -53,6 +54,8 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
   s.step = top.number("step");
   s.duration = top.number("duration");
   s.output_every = top.integer("output_every", 1);
+  // The range checks, not again for a key already reported (a wrong type reads as NaN).
+  Problems ranges;
   {
     YamlReader r = top.child("initial", false);
     s.eta0 = r.vector("eta", Vec6(Vec6::Zero()));
@@ -61,38 +64,41 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
     s.rudder0 = r.number("rudder_angle", 0.0);
     s.sail0 = r.number("sail_angle", 0.0);
     r.finish();
-    p.requireRange(r.prefix() + "rudder_angle", s.rudder0, -M_PI, M_PI, "rad");
-    p.requireRange(r.prefix() + "sail_angle", s.sail0, -M_PI, M_PI, "rad");
+    ranges.requireRange(r.prefix() + "rudder_angle", s.rudder0, -M_PI, M_PI, "rad");
+    ranges.requireRange(r.prefix() + "sail_angle", s.sail0, -M_PI, M_PI, "rad");
     for (int i = 0; i < 6; ++i) {
-      p.requireFinite(r.prefix() + "eta[" + std::to_string(i) + "]", s.eta0(i), i < 3 ? "m" : "rad");
-      p.requireFinite(r.prefix() + "nu[" + std::to_string(i) + "]", s.nu0(i), i < 3 ? "m/s" : "rad/s");
+      const std::string idx = "[" + std::to_string(i) + "]";
+      const double eta_max = i < 3 ? kMaxPosition : kMaxAttitude, nu_max = i < 3 ? kMaxSpeed : kMaxRate;
+      ranges.requireRange(r.prefix() + "eta" + idx, s.eta0(i), -eta_max, eta_max, i < 3 ? "m" : "rad");
+      ranges.requireRange(r.prefix() + "nu" + idx, s.nu0(i), -nu_max, nu_max, i < 3 ? "m/s" : "rad/s");
     }
     for (int i = 0; i < 2; ++i)
-      p.requireFinite(r.prefix() + "propeller_speed[" + std::to_string(i) + "]", s.n0(i), "rad/s");
+      ranges.requireFinite(r.prefix() + "propeller_speed[" + std::to_string(i) + "]", s.n0(i), "rad/s");
   }
   {
     YamlReader r = top.child("commands", false);
     s.rudder_cmd = r.number("rudder_angle", 0.0);
     s.sail_cmd = r.number("sail_angle", 0.0);
-    p.requireRange(r.prefix() + "rudder_angle", s.rudder_cmd, -M_PI, M_PI, "rad");
-    p.requireRange(r.prefix() + "sail_angle", s.sail_cmd, -M_PI, M_PI, "rad");
+    ranges.requireRange(r.prefix() + "rudder_angle", s.rudder_cmd, -M_PI, M_PI, "rad");
+    ranges.requireRange(r.prefix() + "sail_angle", s.sail_cmd, -M_PI, M_PI, "rad");
     s.n_cmd = r.vector("propeller_speed", Vec2(Vec2::Zero()));
     r.finish();
     for (int i = 0; i < 2; ++i)
-      p.requireFinite(r.prefix() + "propeller_speed[" + std::to_string(i) + "]", s.n_cmd(i),
+      ranges.requireFinite(r.prefix() + "propeller_speed[" + std::to_string(i) + "]", s.n_cmd(i),
                       "rad/s");
   }
   s.external_wrench = top.vector("external_wrench", Vec6(Vec6::Zero()));
   for (int i = 0; i < 6; ++i)
-    p.requireFinite("external_wrench[" + std::to_string(i) + "]", s.external_wrench(i),
-                    i < 3 ? "N" : "N m");
+    ranges.requireRange("external_wrench[" + std::to_string(i) + "]", s.external_wrench(i),
+                   i < 3 ? -kMaxForce : -kMaxTorque, i < 3 ? kMaxForce : kMaxTorque, i < 3 ? "N" : "N m");
   readEnvironment(top.child("environment", false), &s.environment, &p);
   top.finish();
 
-  p.requireRange("step", s.step, 0.0, 1.0, "s", true);
-  p.requireRange("duration", s.duration, 0.0, 1e8, "s", true);
-  p.requireRange("output_every", static_cast<double>(s.output_every), 1.0, 1e12, "steps");
-  if (std::isfinite(s.step) && s.step > 0 && std::isfinite(s.duration) && s.duration > 0) {
+  ranges.requireRange("step", s.step, 0.0, 1.0, "s", true);
+  ranges.requireRange("duration", s.duration, 0.0, 1e8, "s", true);
+  ranges.requireRange("output_every", static_cast<double>(s.output_every), 1.0, 1e12, "steps");
+  p.appendUnlessKnown(ranges);
+  if (s.step > 0 && s.step <= 1.0 && s.duration > 0 && s.duration <= 1e8) {
     s.steps = std::llround(s.duration / s.step);
     if (s.steps < 1 || std::abs(s.steps * s.step - s.duration) > 1e-9 * s.duration)
       p.add("duration", formatNumber(s.duration),
@@ -119,6 +125,12 @@ bool loadScenario(const std::string& path, const std::string& config_dir, Scenar
       }
     }
     if (vp.empty()) {
+      // The propeller state saturates at the limits: it cannot start beyond them.
+      const Propellers prop(s.vessel.propellers);
+      for (int i = 0; i < 2; ++i)
+        if (std::isfinite(s.n0(i)))  // (a non-finite one is reported above)
+          p.requireRange("initial.propeller_speed[" + std::to_string(i) + "]", s.n0(i), prop.minSpeed(),
+                         prop.maxSpeed(), "rad/s");
       const RigParams& rig = s.vessel.rig;
       if (rig.rudders.empty() && (s.rudder_cmd != 0.0 || s.rudder0 != 0.0))
         p.add("commands.rudder_angle", formatNumber(s.rudder_cmd),

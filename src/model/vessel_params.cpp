@@ -67,7 +67,7 @@ void BallastParams::validate(Problems& p, const std::string& k) const {
 }
 
 void RigParams::validate(Problems& p) const {
-  p.requireRange("rig.rho_air", rho_air, 1.0, 1.5, "kg/m^3");
+  p.requireRange("constants.rho_air", rho_air, 1.0, 1.5, "kg/m^3");  // the file key (read in constants)
   for (size_t i = 0; i < keels.size(); ++i) keels[i].validate(p, "keels[" + std::to_string(i) + "].");
   for (size_t i = 0; i < rudders.size(); ++i) rudders[i].validate(p, "rudders.foils[" + std::to_string(i) + "].");
   if (!rudders.empty()) rudder_servo.validate(p, "rudders.servo.");

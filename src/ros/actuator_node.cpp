@@ -57,12 +57,9 @@ bool ActuatorNode::readParams() {
   const double command_period = r.number("lockstep_command_period", 0.0, 0.0, 3600.0, "s");
   command_period_ns_ = std::llround(command_period * 1e9);
   propellers_enabled_ = r.boolean("propellers_enabled", false);
-  const std::string prefix = r.text("frame_prefix", "");
-  world_frame_ = r.text("world_frame", "world");
-  base_frame_ = prefix + r.text("base_frame", "base_link");
-  for (const std::string* f : {&world_frame_, &base_frame_})
-    if (f->empty() || f->find(' ') != std::string::npos)
-      r.problems().add("frame name", "'" + *f + "'", "must be non-empty, without spaces");
+  const std::string prefix = r.framePrefix("frame_prefix");
+  world_frame_ = r.frame("world_frame", "world");
+  base_frame_ = r.frame("base_frame", "base_link", prefix);
 
   // The vessel: the same file and checks as the dynamics node and `simulate`.
   model::VesselParams vp;
@@ -154,10 +151,13 @@ bool ActuatorNode::checkCommand(const catamaran_sim::ActuatorCommand& m, Actuato
   const catamaran_sim::ActuatorCommand* msg = &m;
   const double v[] = {msg->rudder_angle, msg->sail_angle, msg->propeller_speed[0], msg->propeller_speed[1]};
   const char* field[] = {"rudder_angle", "sail_angle", "propeller_speed[0]", "propeller_speed[1]"};
-  for (int i = 0; i < 4; ++i) {
-    if (std::isfinite(v[i])) continue;
+  model::Problems p;
+  for (int i = 0; i < 4; ++i) p.requireFinite(field[i], v[i], i < 2 ? "rad" : "rad/s");
+  // Joint angles about base_link's +z: a frame_id, if given, is base_link's.
+  const std::string problem = joinProblems(problemText(p), frameProblem(m.header.frame_id, base_frame_));
+  if (!problem.empty()) {
     ++rejected_;
-    last_problem_ = std::string("cmd: ") + field[i] + " = " + formatNumber(v[i]) + "; holding the last valid command";
+    last_problem_ = "cmd: " + problem + "; holding the last valid command";
     if (warn_rejected_.due())
       ROS_WARN("%s: rejected a command (%lu so far): %s", name_.c_str(), rejected_, last_problem_.c_str());
     return false;
@@ -182,9 +182,12 @@ bool ActuatorNode::checkCommand(const catamaran_sim::ActuatorCommand& m, Actuato
   if (propellers_enabled_) {
     const model::Propellers& p = model_->propellers();
     c.propellers = p.saturate(n);
-    if (c.propellers != n) exceeded("propeller_speed outside " + range(p.minSpeed(), p.maxSpeed(), "rad/s"));
+    if (c.propellers != n)
+      exceeded("propeller_speed " + formatNumber(n(0)) + ", " + formatNumber(n(1)) + " outside " +
+               range(p.minSpeed(), p.maxSpeed(), "rad/s"));
   } else if (n(0) != 0.0 || n(1) != 0.0) {
-    exceeded("propeller_speed not 0 with ~propellers_enabled false: held at 0");
+    exceeded("propeller_speed " + formatNumber(n(0)) + ", " + formatNumber(n(1)) +
+             " not 0 with ~propellers_enabled false: held at 0");
   }
   if (!why.empty()) {
     ++saturated_;
@@ -215,9 +218,8 @@ void ActuatorNode::applyCommand(const ActuatorTargets& c) {
 void ActuatorNode::onFluid(bool water, const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
   unsigned long& count = water ? current_rejected_ : wind_rejected_;
   const char* what = water ? "current" : "wind";
-  if (!allFinite(msg->vector)) return rejectInput(count, what, "a NaN or Inf in the vector; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
-    return rejectInput(count, what, "frame_id '" + msg->header.frame_id + "' is not '" + world_frame_ + "'");
+  const std::string problem = vectorProblem(*msg, world_frame_, water ? kMaxCurrentSpeed : kMaxWindSpeed, "m/s");
+  if (!problem.empty()) return rejectInput(count, what, problem + "; holding the last one");
   model::Vec3 ned = frames::enuToNed(fromMsg(msg->vector));
   if (water) ned(2) = 0.0;  // horizontal, as the hull model takes it
   if (lockstep_ && lockstep_environment_) {

@@ -2,10 +2,13 @@
 
 #include "catamaran_sim/ActuatorCommand.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "catamaran_sim/model/vessel_config.h"
+#include "catamaran_sim/ros/msg_conversions.h"
 #include "catamaran_sim/ros/param_reader.h"
 
 namespace catamaran_sim {
@@ -15,6 +18,7 @@ using model::formatNumber;
 
 namespace {
 constexpr size_t kMaxBuffered = 10000;  // messages held per input
+constexpr double kWarnPeriod = 2.0;     // [s] wall, between warnings about rejected inputs
 
 /// 1 / rate in whole nanoseconds [ns].
 int64_t periodNs(double rate) { return rate > 0.0 ? std::llround(1e9 / rate) : 1; }
@@ -53,7 +57,12 @@ bool AutopilotNode::readParams() {
   lockstep_ = r.boolean("lockstep", false);
   lockstep_timeout_ = r.number("lockstep_timeout", 2.0, 0.0, 3600.0, "s (wall)", true);
   exit_when_done_ = r.boolean("exit_when_done", false);
-  base_frame_ = r.text("frame_prefix", "") + r.text("base_frame", "base_link");
+  const std::string prefix = r.framePrefix("frame_prefix");
+  base_frame_ = r.frame("base_frame", "base_link", prefix);
+  world_frame_ = r.frame("world_frame", "world");
+  imu_frame_ = r.frame("imu_frame", "imu_link", prefix);
+  gps_frame_ = r.frame("gps_frame", "gps_link", prefix);
+  wind_sensor_frame_ = r.frame("wind_sensor_frame", "wind_sensor_link", prefix);
 
   // Rudder and wing travel: the vessel file's servo limits.
   const std::string vessel = configPath(r.text("vessel", "catamaran.yaml"));
@@ -88,22 +97,8 @@ bool AutopilotNode::readParams() {
   guidance_params_.min_tack_interval = r.number("min_tack_interval", 10.0, 0.0, 3600.0, "s");
 
   // ~marks: [x1, y1, x2, y2, ...] world ENU [m].
-  XmlRpc::XmlRpcValue raw;
-  if (pnh_.getParam("marks", raw)) {
-    bool ok = raw.getType() == XmlRpc::XmlRpcValue::TypeArray && raw.size() % 2 == 0;
-    std::vector<double> v;
-    for (int i = 0; ok && i < raw.size(); ++i) {
-      XmlRpc::XmlRpcValue& e = raw[i];
-      if (e.getType() == XmlRpc::XmlRpcValue::TypeDouble) v.push_back(static_cast<double>(e));
-      else if (e.getType() == XmlRpc::XmlRpcValue::TypeInt) v.push_back(static_cast<int>(e));
-      else ok = false;
-      ok = ok && std::isfinite(v.back()) && std::abs(v.back()) <= 1e7;
-    }
-    if (!ok)
-      r.problems().add(pnh_.resolveName("marks"), "(value)",
-                       "must be a flat list [x1, y1, x2, y2, ...] of finite numbers within 1e7 [m, world ENU]");
-    for (size_t i = 0; ok && i + 1 < v.size(); i += 2) course_.emplace_back(v[i], v[i + 1]);
-  }
+  const std::vector<double> marks = r.numberList("marks", 2, kMaxPosition, "m, world ENU");
+  for (size_t i = 0; i + 1 < marks.size(); i += 2) course_.emplace_back(marks[i], marks[i + 1]);
   const double lat = r.number("datum_latitude_deg", 63.4389, -90.0, 90.0, "deg");
   const double lon = r.number("datum_longitude_deg", 10.3990, -180.0, 180.0, "deg");
   const double alt = r.number("datum_altitude", 0.0, -1e4, 1e5, "m");
@@ -137,6 +132,7 @@ void AutopilotNode::setupRos() {
   subs_.push_back(nh_.subscribe<sensor_msgs::NavSatFix>(
       "gps/fix", q,
       [this](const auto& m) {
+        if (rejected("gps/fix", navSatFixProblem(*m, gps_frame_))) return;
         fixes_.push_back(m);
         bounded(fixes_);
         newest_fix_ = m->header.stamp;
@@ -147,6 +143,7 @@ void AutopilotNode::setupRos() {
   subs_.push_back(nh_.subscribe<geometry_msgs::TwistStamped>(
       "gps/vel", q,
       [this](const auto& m) {
+        if (rejected("gps/vel", twistProblem(*m, world_frame_))) return;
         vels_.push_back(m);
         bounded(vels_);
         newest_vel_ = m->header.stamp;
@@ -157,6 +154,7 @@ void AutopilotNode::setupRos() {
   subs_.push_back(nh_.subscribe<geometry_msgs::Vector3Stamped>(
       "wind_sensor", q,
       [this](const auto& m) {
+        if (rejected("wind_sensor", vectorProblem(*m, wind_sensor_frame_, kMaxWindSpeed, "m/s"))) return;
         winds_.push_back(m);
         bounded(winds_);
         newest_wind_ = m->header.stamp;
@@ -168,6 +166,41 @@ void AutopilotNode::setupRos() {
   subs_.push_back(pnh_.subscribe<std_msgs::Float64>("heading_setpoint", 10,
                                                    [this](const auto& m) { onHeadingSetpoint(m); }));
   wait_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), [this](const ros::WallTimerEvent&) { processPending(); });
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+    publishDiagnostics();
+  });
+}
+
+bool AutopilotNode::rejected(const std::string& input, const std::string& problem) {
+  if (problem.empty()) return false;
+  const unsigned long n = ++rejected_[input];
+  last_problem_ = input + ": " + problem;
+  const ros::WallTime now = ros::WallTime::now();
+  if (last_warn_.isZero() || (now - last_warn_).toSec() >= kWarnPeriod) {  // throttled in wall time
+    ROS_WARN("%s: rejected %s (%lu so far): %s; ignored", name_.c_str(), input.c_str(), n, problem.c_str());
+    last_warn_ = now;
+  }
+  return true;
+}
+
+void AutopilotNode::publishDiagnostics() {
+  diagnostic_msgs::DiagnosticArray arr;
+  arr.header.stamp = last_tick_;
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = name_ + ": autopilot";
+  s.hardware_id = "catamaran_sim";
+  s.level = rejected_.empty() ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+  s.message = rejected_.empty() ? (ticked_ ? "running" : "waiting for imu") : "inputs rejected";
+  addValue(s, "sim_time [s]", std::to_string(last_tick_.toSec()));
+  for (const char* input : {"imu", "gps/fix", "gps/vel", "wind_sensor", "goal", "heading_setpoint"}) {
+    const auto it = rejected_.find(input);
+    addValue(s, std::string(input) + " rejected", std::to_string(it == rejected_.end() ? 0 : it->second));
+  }
+  addValue(s, "lockstep ticks without gps or wind", std::to_string(late_ticks_));
+  addValue(s, "last problem", last_problem_.empty() ? "none" : last_problem_);
+  arr.status.push_back(s);
+  diag_pub_.publish(arr);
 }
 
 int AutopilotNode::run() {
@@ -176,20 +209,17 @@ int AutopilotNode::run() {
 }
 
 void AutopilotNode::onGoal(const geometry_msgs::PointStamped::ConstPtr& msg) {
-  if (!std::isfinite(msg->point.x) || !std::isfinite(msg->point.y)) {
-    ROS_WARN("%s: goal with a NaN or Inf ignored", name_.c_str());
-    return;
-  }
+  const std::string point = pointProblem(msg->point, "point", kMaxPosition, "m, world ENU");
+  if (rejected("goal", joinProblems(point, frameProblem(msg->header.frame_id, world_frame_)))) return;
   // Takes effect at the next tick.
   pending_goal_ = true;
   pending_goal_point_ = Eigen::Vector2d(msg->point.x, msg->point.y);
 }
 
 void AutopilotNode::onHeadingSetpoint(const std_msgs::Float64::ConstPtr& msg) {
-  if (!std::isfinite(msg->data)) {
-    ROS_WARN("%s: heading_setpoint NaN or Inf ignored", name_.c_str());
-    return;
-  }
+  model::Problems p;
+  p.requireRange("data", msg->data, -kMaxAttitude, kMaxAttitude, "rad, ROS yaw");
+  if (rejected("heading_setpoint", problemText(p))) return;
   pending_override_ = true;
   pending_heading_ = model::wrapAngle(msg->data);
 }
@@ -202,6 +232,7 @@ ros::Time AutopilotNode::scheduled(const ros::Time& t, int64_t period_ns) {
 }
 
 void AutopilotNode::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  if (rejected("imu", imuProblem(*msg, imu_frame_))) return;
   const ros::Time t = msg->header.stamp;
   if (!imu_hist_.empty() && t < imu_hist_.back()->header.stamp) return;  // out of order or a repeat
   if (imu_hist_.empty() || t > imu_hist_.back()->header.stamp) {

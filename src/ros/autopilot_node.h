@@ -21,6 +21,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <deque>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ class AutopilotNode {
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
   void onGoal(const geometry_msgs::PointStamped::ConstPtr& msg);
   void onHeadingSetpoint(const std_msgs::Float64::ConstPtr& msg);
+  /// \brief True (counted, warned at most every 2 s) if `problem` is not "": the message of
+  /// `input` is then ignored.
+  bool rejected(const std::string& input, const std::string& problem);
+  void publishDiagnostics();
   /// \brief Runs the due ticks whose inputs are complete (or waited for too long).
   void processPending();
   /// \brief The stamp of the newest sample of a sensor at `rate_ns` scheduled at or before t.
@@ -65,7 +70,7 @@ class AutopilotNode {
   double lockstep_timeout_ = 2.0;  ///< [s] wall, waiting for a scheduled sample
   bool exit_when_done_ = false;
   double true_wind_tau_ = 5.0;     ///< [s] low-pass of the true wind estimate
-  std::string base_frame_;
+  std::string base_frame_, world_frame_, imu_frame_, gps_frame_, wind_sensor_frame_;
   model::HeadingControlParams heading_params_;
   model::SailTrimParams trim_params_;
   model::GuidanceParams guidance_params_;
@@ -109,10 +114,15 @@ class AutopilotNode {
   Eigen::Vector2d pending_goal_point_ = Eigen::Vector2d::Zero();
   double heading_setpoint_ = 0.0;
 
-  ros::Publisher cmd_pub_;
+  // rejected inputs
+  std::map<std::string, unsigned long> rejected_;  ///< by input topic
+  std::string last_problem_;
+  ros::WallTime last_warn_;
+
+  ros::Publisher cmd_pub_, diag_pub_;
   ros::Publisher setpoint_pub_;    ///< autopilot/heading_setpoint (std_msgs/Float64, ROS yaw [rad])
   std::vector<ros::Subscriber> subs_;
-  ros::WallTimer wait_timer_;
+  ros::WallTimer wait_timer_, diag_timer_;
 };
 
 }  // namespace ros_glue

@@ -41,22 +41,20 @@ bool DynamicsNode::readParams() {
   const double forces_rate = r.number("forces_rate", 20.0, 0.0, 1e6, "Hz", true);
   duration_ = r.number("duration", 0.0, 0.0, 1e9, "s");
   end_linger_ = r.number("end_linger", 0.0, 0.0, 60.0, "s (wall)");
-  const std::string prefix = r.text("frame_prefix", "");
-  world_frame_ = r.text("world_frame", "world");
-  world_ned_frame_ = r.text("world_ned_frame", "world_ned");
-  base_frame_ = prefix + r.text("base_frame", "base_link");
-  base_frd_frame_ = prefix + r.text("base_frd_frame", "base_link_frd");
+  const std::string prefix = r.framePrefix("frame_prefix");
+  world_frame_ = r.frame("world_frame", "world");
+  world_ned_frame_ = r.frame("world_ned_frame", "world_ned");
+  base_frame_ = r.frame("base_frame", "base_link", prefix);
+  base_frd_frame_ = r.frame("base_frd_frame", "base_link_frd", prefix);
   model::parseIntegrator(r.text("integrator", "rk4", {"rk4", "semi_implicit_euler"}), &integrator_);
   model::parseAttitude(r.text("attitude", "quaternion", {"quaternion", "euler"}), &attitude_);
   // ~model: the hull model (planar_model.h); "vessel" (default) keeps the vessel file's.
   const std::string hull_model =
       r.text("model", "vessel", {"vessel", "6dof", "3dof", "3dof_simplified"});
-  const auto p0 = r.numbers("initial_position", {0, 0, 0}, "m, world ENU");
-  const auto rpy0 = r.numbers("initial_rpy", {0, 0, M_PI / 2}, "rad, base_link in world");
-  const auto tw0 = r.numbers("initial_twist", {0, 0, 0, 0, 0, 0}, "m/s, rad/s, base_link");
-  for (const std::string* f : {&world_frame_, &world_ned_frame_, &base_frame_, &base_frd_frame_})
-    if (f->empty() || f->find(' ') != std::string::npos)
-      r.problems().add("frame name", "'" + *f + "'", "must be non-empty, without spaces");
+  // The limits of the odometry the other nodes accept (msg_conversions.h).
+  const auto p0 = r.numbers("initial_position", {0, 0, 0}, "m, world ENU", kMaxPosition);
+  const auto rpy0 = r.numbers("initial_rpy", {0, 0, M_PI / 2}, "rad, base_link in world", kMaxAttitude);
+  const auto tw0 = r.numbers("initial_twist", {0, 0, 0, 0, 0, 0}, "m/s, rad/s, base_link", std::min(kMaxSpeed, kMaxRate));
 
   // Rates must divide the step: publish every N steps exactly.
   const auto everyOf = [&](const char* key, double rate) {
@@ -144,11 +142,15 @@ void DynamicsNode::reject(HeldInput& in, const std::string& why) {
   }
 }
 
+std::string DynamicsNode::stampProblem(const ros::Time& stamp, const ros::Time& held) {
+  return "header.stamp = " + std::to_string(stamp.toSec()) + ": must not be older than the held one's " +
+         std::to_string(held.toSec()) + " [s]";
+}
+
 void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::ConstPtr& msg) {
-  if (!allFinite(msg->wrench)) return reject(in, "a NaN or Inf in the wrench; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != base_frame_)
-    return reject(in, "frame_id '" + msg->header.frame_id + "' is not '" + base_frame_ + "'");
-  if (in.received && msg->header.stamp < in.stamp) return reject(in, "stamp older than the held one");
+  const std::string problem = wrenchProblem(*msg, base_frame_);
+  if (!problem.empty()) return reject(in, problem + "; holding the last one");
+  if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
   in.value = wrenchMsgToFrd(msg->wrench);
   in.stamp = msg->header.stamp;
   in.received = true;
@@ -156,10 +158,9 @@ void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::C
 
 void DynamicsNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
   HeldInput& in = current_;
-  if (!allFinite(msg->vector)) return reject(in, "a NaN or Inf in the current; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
-    return reject(in, "frame_id '" + msg->header.frame_id + "' is not '" + world_frame_ + "'");
-  if (in.received && msg->header.stamp < in.stamp) return reject(in, "stamp older than the held one");
+  const std::string problem = vectorProblem(*msg, world_frame_, kMaxCurrentSpeed, "m/s");
+  if (!problem.empty()) return reject(in, problem + "; holding the last one");
+  if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
   const Eigen::Vector3d ned = frames::enuToNed(fromMsg(msg->vector));
   in.value.setZero();
   in.value.head<2>() = ned.head<2>();  // the hull model takes the horizontal current only

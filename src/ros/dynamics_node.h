@@ -53,6 +53,7 @@ class DynamicsNode {
   void onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg);
   void onClock(const rosgraph_msgs::Clock::ConstPtr& msg);
   void reject(HeldInput& in, const std::string& why);
+  static std::string stampProblem(const ros::Time& stamp, const ros::Time& held);
   bool onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Reset::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   void waitForLockstepInputs();

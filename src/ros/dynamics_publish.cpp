@@ -78,6 +78,16 @@ void DynamicsNode::publishState() {
   if (!forces_due && !accel_due) return;
   model::HullForces f;
   const model::StateVector dx = model_->derivative(x_, currentInputs(), attitude_, &f);
+  // A finite state can still have a non-finite derivative (it is about to blow up): then
+  // neither the acceleration nor the forces are published.
+  bool finite = dx.allFinite();
+  for (const model::Vec6* v : {&f.restoring, &f.ballast, &f.damping, &f.crossflow, &f.coriolis, &f.keel,
+                               &f.propellers, &f.external})
+    finite = finite && v->allFinite();
+  if (!finite) {
+    last_problem_ = "non-finite forces at t = " + std::to_string(stamp.toSec()) + " s: accel and forces not published";
+    return;
+  }
   if (accel_due) {
     // Acceleration of the CO relative to the world, in body axes: nu1_dot + w x nu1 [m/s^2];
     // angular acceleration w_dot [rad/s^2]. FRD -> FLU.

@@ -137,12 +137,9 @@ bool EnvironmentNode::readParams() {
   vessel_file_ = configPath(r.text("vessel", "catamaran.yaml"));
   lockstep_ = r.boolean("lockstep", false);
   marker_rate_ = r.number("marker_rate", 2.0, 0.0, 1000.0, "Hz");
-  const std::string prefix = r.text("frame_prefix", "");
-  world_frame_ = r.text("world_frame", "world");
-  base_frame_ = prefix + r.text("base_frame", "base_link");
-  for (const std::string* f : {&world_frame_, &base_frame_})
-    if (f->empty() || f->find(' ') != std::string::npos)
-      r.problems().add("frame name", "'" + *f + "'", "must be non-empty, without spaces");
+  const std::string prefix = r.framePrefix("frame_prefix");
+  world_frame_ = r.frame("world_frame", "world");
+  base_frame_ = r.frame("base_frame", "base_link", prefix);
   readEnvironmentParams(r);
 
   // The vessel: the same file and checks as the dynamics node and `simulate`.

@@ -17,16 +17,18 @@ std::string ParamReader::key(const std::string& name) const {
 }
 
 namespace {
-/// A parameter value as text for a problem line; values whose XML form is long are not shown.
+/// A parameter value as text for a problem line; a long string is cut, a list shown by its length.
 std::string xmlText(const XmlRpc::XmlRpcValue& v) {
   XmlRpc::XmlRpcValue copy = v;  // XmlRpcValue's accessors are not const
-  if (copy.toXml().size() > 60) return "(value)";
   switch (copy.getType()) {
-    case XmlRpc::XmlRpcValue::TypeString: return static_cast<std::string>(copy);
+    case XmlRpc::XmlRpcValue::TypeString: {
+      const std::string s = static_cast<std::string>(copy);
+      return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+    }
     case XmlRpc::XmlRpcValue::TypeBoolean: return static_cast<bool>(copy) ? "true" : "false";
     case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(copy));
     case XmlRpc::XmlRpcValue::TypeDouble: return formatNumber(static_cast<double>(copy));
-    case XmlRpc::XmlRpcValue::TypeArray: return "(a list)";
+    case XmlRpc::XmlRpcValue::TypeArray: return "(a list of " + std::to_string(copy.size()) + ")";
     case XmlRpc::XmlRpcValue::TypeStruct: return "(a mapping)";
     default: return "(invalid)";
   }
@@ -49,9 +51,10 @@ double ParamReader::number(const std::string& name, double fallback, double lo, 
     problems_.add(key(name), xmlText(raw), "must be a number [" + unit + "]");
     return fallback;
   }
+  const size_t before = problems_.list().size();
   problems_.requireRange(key(name), value, lo, hi, unit, lo_strict);
   resolved_.push_back(name + " = " + formatNumber(value) + " [" + unit + "]");
-  return value;
+  return problems_.list().size() == before ? value : fallback;
 }
 
 double ParamReader::value(const std::string& name, double fallback, const std::string& unit) {
@@ -75,9 +78,10 @@ int ParamReader::integer(const std::string& name, int fallback, int lo, int hi) 
     }
     value = static_cast<int>(raw);
   }
+  const size_t before = problems_.list().size();
   problems_.requireRange(key(name), value, lo, hi, "-");
   resolved_.push_back(name + " = " + std::to_string(value));
-  return value;
+  return problems_.list().size() == before ? value : fallback;
 }
 
 bool ParamReader::boolean(const std::string& name, bool fallback) {
@@ -120,17 +124,29 @@ std::string ParamReader::text(const std::string& name, const std::string& fallba
 
 std::vector<double> ParamReader::numbers(const std::string& name,
                                          const std::vector<double>& fallback,
-                                         const std::string& unit) {
+                                         const std::string& unit, double limit) {
+  return readNumbers(name, fallback, static_cast<int>(fallback.size()), 1, limit, unit);
+}
+
+std::vector<double> ParamReader::numberList(const std::string& name, int group, double limit,
+                                            const std::string& unit) {
+  return readNumbers(name, {}, 0, group, limit, unit);
+}
+
+std::vector<double> ParamReader::readNumbers(const std::string& name,
+                                             const std::vector<double>& fallback, int size,
+                                             int group, double limit, const std::string& unit) {
   XmlRpc::XmlRpcValue raw;
   std::vector<double> value = fallback;
   if (nh_.getParam(name, raw)) {
-    const std::string want = "must be a list of " + std::to_string(fallback.size()) +
-                             " numbers [" + unit + "]";
+    const std::string count = size > 0 ? std::to_string(size) : "a multiple of " + std::to_string(group);
+    const std::string want = "must be a list of " + count + " numbers [" + unit + "]";
     if (raw.getType() != XmlRpc::XmlRpcValue::TypeArray ||
-        raw.size() != static_cast<int>(fallback.size())) {
+        (size > 0 ? raw.size() != size : raw.size() % group != 0)) {
       problems_.add(key(name), xmlText(raw), want);
       return fallback;
     }
+    value.assign(raw.size(), 0.0);
     for (int i = 0; i < raw.size(); ++i) {
       if (!asDouble(raw[i], &value[i])) {
         problems_.add(key(name) + "[" + std::to_string(i) + "]", xmlText(raw[i]), want);
@@ -139,12 +155,29 @@ std::vector<double> ParamReader::numbers(const std::string& name,
     }
   }
   std::string shown;
+  const size_t before = problems_.list().size();
   for (size_t i = 0; i < value.size(); ++i) {
-    problems_.requireFinite(key(name) + "[" + std::to_string(i) + "]", value[i], unit);
+    const std::string k = key(name) + "[" + std::to_string(i) + "]";
+    if (std::isinf(limit)) problems_.requireFinite(k, value[i], unit);
+    else problems_.requireRange(k, value[i], -limit, limit, unit);
     shown += (i ? ", " : "") + formatNumber(value[i]);
   }
   resolved_.push_back(name + " = [" + shown + "] [" + unit + "]");
-  return value;
+  return problems_.list().size() == before ? value : fallback;
+}
+
+std::string ParamReader::framePrefix(const std::string& name) {
+  const std::string prefix = text(name, "");
+  if (prefix.find(' ') != std::string::npos)
+    problems_.add(key(name), "'" + prefix + "'", "must be without spaces");
+  return prefix;
+}
+
+std::string ParamReader::frame(const std::string& name, const std::string& fallback, const std::string& prefix) {
+  const std::string frame = prefix + text(name, fallback);
+  if (frame.empty() || frame.find(' ') != std::string::npos)
+    problems_.add(key(name), "'" + frame + "'", "must be non-empty, without spaces");
+  return frame;
 }
 
 std::vector<std::string> ParamReader::texts(const std::string& name,

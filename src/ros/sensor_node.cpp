@@ -51,20 +51,14 @@ bool SensorNode::readParams() {
   lockstep_wind_ = r.boolean("lockstep_wind", false);
   odom_rate_ = r.number("odom_rate", 100.0, 0.0, 1e6, "Hz", true);
   gravity_ = r.number("gravity", 9.81, 9.7, 9.9, "m/s^2");
-  const std::string prefix = r.text("frame_prefix", "");
-  world_frame_ = r.text("world_frame", "world");
-  base_frame_ = prefix + r.text("base_frame", "base_link");
-  imu_frame_ = prefix + r.text("imu/frame", "imu_link");
-  gps_frame_ = prefix + r.text("gps/frame", "gps_link");
-  wind_frame_ = prefix + r.text("wind_sensor/frame", "wind_sensor_link");
-  for (const std::string* f : {&world_frame_, &base_frame_, &imu_frame_, &gps_frame_, &wind_frame_})
-    if (f->empty() || f->find(' ') != std::string::npos)
-      r.problems().add("frame name", "'" + *f + "'", "must be non-empty, without spaces");
+  const std::string prefix = r.framePrefix("frame_prefix");
+  world_frame_ = r.frame("world_frame", "world");
+  base_frame_ = r.frame("base_frame", "base_link", prefix);
+  imu_frame_ = r.frame("imu/frame", "imu_link", prefix);
+  gps_frame_ = r.frame("gps/frame", "gps_link", prefix);
+  wind_frame_ = r.frame("wind_sensor/frame", "wind_sensor_link", prefix);
   const auto position = [&r](const std::string& key, const std::vector<double>& fallback) {
-    const std::vector<double> p = r.numbers(key, fallback, "m, base_link FLU");
-    for (size_t i = 0; i < p.size(); ++i)
-      if (std::abs(p[i]) > 100.0)
-        r.problems().add(key + "[" + std::to_string(i) + "]", formatNumber(p[i]), "must be in [-100, 100] [m]");
+    const std::vector<double> p = r.numbers(key, fallback, "m, base_link FLU", 100.0);
     return Eigen::Vector3d(p[0], p[1], p[2]);
   };
   // The defaults are the URDF's (config/urdf/catamaran.urdf.in): imu_link at the CO, gps_link
@@ -172,10 +166,8 @@ void SensorNode::rejectInput(unsigned long& count, const std::string& what, cons
 }
 
 void SensorNode::onAccel(const geometry_msgs::AccelStamped::ConstPtr& msg) {
-  if (!allFinite(msg->accel.linear) || !allFinite(msg->accel.angular))
-    return rejectInput(accel_rejected_, "accel", "a NaN or Inf in the acceleration; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != base_frame_)
-    return rejectInput(accel_rejected_, "accel", "frame_id '" + msg->header.frame_id + "' is not '" + base_frame_ + "'");
+  const std::string problem = joinProblems(accelProblem(msg->accel), frameProblem(msg->header.frame_id, base_frame_));
+  if (!problem.empty()) return rejectInput(accel_rejected_, "accel", problem + "; holding the last one");
   if (lockstep_) {
     accel_at_[msg->header.stamp] = msg->accel;
     if (accel_at_.size() > kMaxBuffered) accel_at_.erase(accel_at_.begin());
@@ -187,9 +179,8 @@ void SensorNode::onAccel(const geometry_msgs::AccelStamped::ConstPtr& msg) {
 }
 
 void SensorNode::onWind(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
-  if (!allFinite(msg->vector)) return rejectInput(wind_rejected_, "wind", "a NaN or Inf in the vector; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
-    return rejectInput(wind_rejected_, "wind", "frame_id '" + msg->header.frame_id + "' is not '" + world_frame_ + "'");
+  const std::string problem = vectorProblem(*msg, world_frame_, kMaxWindSpeed, "m/s");
+  if (!problem.empty()) return rejectInput(wind_rejected_, "wind", problem + "; holding the last one");
   if (lockstep_ && lockstep_wind_) {
     wind_at_[msg->header.stamp] = fromMsg(msg->vector);
     if (wind_at_.size() > kMaxBuffered) wind_at_.erase(wind_at_.begin());

@@ -1,6 +1,7 @@
 // Vessel files: config/otter_usv.yaml is Fossen's Otter exactly; bad files are reported whole.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -96,4 +97,58 @@ TEST(VesselConfig, StaticallyUnstableHullIsRefusedByTheModel) {
   cm::Problems problems;
   EXPECT_FALSE(cm::VesselModel::create(p, &problems));
   EXPECT_NE(problems.str().find("GM_T"), std::string::npos) << problems.str();
+}
+
+namespace {
+/// Keys a vessel file may leave out: the optional sections and the keys with a default.
+bool optionalVesselKey(const std::string& path) {
+  const std::string last = path.substr(path.find_last_of('.') + 1);
+  const bool foil = path.rfind("keels[", 0) == 0 || path.rfind("rudders.foils[", 0) == 0 ||
+                    path.rfind("sail.foil.", 0) == 0;
+  for (const char* k : {"model", "keels", "rudders", "sail", "resistance", "windage", "constants.rho_air",
+                        "windage.lateral_centroid_x", "windage.include_still_air"})
+    if (path == k) return true;
+  for (const char* k : {"oswald_efficiency", "k1", "cd0", "parasitic_drag_area", "name"})
+    if (foil && last == k) return true;
+  return false;
+}
+
+/// Keys whose value is one of a list of words.
+bool enumeratedVesselKey(const std::string& path) {
+  const std::string last = path.substr(path.find_last_of('.') + 1);
+  return last == "section" || path == "model" || path == "ballast.model" || path == "resistance.model";
+}
+}  // namespace
+
+TEST(VesselConfig, EveryKeyOfBothFilesIsCheckedForPresenceTypeAndRange) {
+  int cases = 0;
+  for (const char* file : {"otter_usv.yaml", "catamaran.yaml"}) {
+    const YAML::Node good = YAML::LoadFile(std::string(CATAMARAN_SIM_CONFIG_DIR) + "/" + file);
+    const int n = test_support::expectEveryPlaceChecked(
+        good,
+        [](const YAML::Node& root) {
+          cm::VesselParams p;
+          cm::Problems problems;
+          cm::readVesselParams(root, &p, &problems);
+          return problems;
+        },
+        optionalVesselKey, enumeratedVesselKey);
+    std::printf("[ measured ] %s: %zu keys and entries, %d cases\n", file, test_support::yamlPlaces(good).size(), n);
+    cases += n;
+  }
+  // Files that are not vessel files at all.
+  for (const auto& bad : std::vector<std::pair<std::string, std::string>>{
+           {"", "must be a YAML mapping of keys"}, {"- 1\n- 2\n", "must be a YAML mapping of keys"},
+           {"42\n", "must be a YAML mapping of keys"}, {"name: [x\n", "is not valid YAML"},
+           {"rigid_body: 5\n", "rigid_body = 5: must be a mapping"}}) {
+    const std::string s = problemsOf(bad.first).str();
+    EXPECT_NE(s.find(bad.second), std::string::npos) << "'" << bad.first << "': " << s;
+    EXPECT_FALSE(s.empty());
+    ++cases;
+  }
+  cm::VesselParams p;
+  cm::Problems missing;
+  EXPECT_FALSE(cm::loadVesselParams("/nonexistent/boat.yaml", &p, &missing));
+  EXPECT_NE(missing.str().find("(file) = /nonexistent/boat.yaml: cannot be opened"), std::string::npos);
+  std::printf("bad-input cases tried: %d\n", ++cases);
 }

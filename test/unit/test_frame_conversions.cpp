@@ -86,12 +86,12 @@ TEST(FrameConversions, WrenchAndTwistMessagesRoundTrip) {
   EXPECT_EQ(p.position.z, -3);
 }
 
-TEST(FrameConversions, NonFiniteFieldsAreDetected) {
+TEST(FrameConversions, NonFiniteFieldsAreDetected) {  // every field: test_input_checks
   geometry_msgs::Wrench w;
-  EXPECT_TRUE(rg::allFinite(w));
+  EXPECT_EQ(rg::wrenchProblem(w), "");
   w.torque.y = std::nan("");
-  EXPECT_FALSE(rg::allFinite(w));
+  EXPECT_EQ(rg::wrenchProblem(w), "wrench.torque.y = nan: must be in [-1e+07, 1e+07] [N m]");
   geometry_msgs::Vector3 v;
   v.z = INFINITY;
-  EXPECT_FALSE(rg::allFinite(v));
+  EXPECT_EQ(rg::vectorProblem(v, "v", 1.0, "m"), "v.z = inf: must be in [-1, 1] [m]");
 }

@@ -184,7 +184,7 @@ TEST(Simulate, RefusesWrongTypeUnknownKeyAndNanInitialState) {
   expectRefused("vessel: otter_usv.yaml\nstep: fast\nduration: 1\nstpe: 2\n"
                 "initial: {eta: [0, 0, .nan, 0, 0, 0]}\n",
                 {"step = fast: must be a number", "stpe = 2: unknown key",
-                 "initial.eta[2] = nan: must be finite [m]"});
+                 "initial.eta[2] = nan: must be in [-1e+07, 1e+07] [m]"});
 }
 
 TEST(Simulate, RefusesNegativeMassInVesselFile) {
@@ -253,9 +253,10 @@ TEST(Simulate, RefusesBadEnvironment) {
 }
 
 TEST(Simulate, ReportsBlowUpAndKeepsFiniteRows) {
-  // A 1e12 N m roll moment overwhelms any step: the state leaves the doubles.
+  // A roll moment of 1e7 N m (the largest accepted) overwhelms the Otter within a few steps:
+  // the state leaves the doubles.
   const std::string path = writeTempFile("blowup.yaml",
-      scenarioWith("external_wrench: [0, 0, 0, 1e300, 0, 0]\n",
+      scenarioWith("external_wrench: [0, 0, 0, 1e7, 0, 0]\n",
                    std::string(CATAMARAN_SIM_CONFIG_DIR) + "/otter_usv.yaml"));
   const std::string out = path + ".csv";
   const RunOutput r = runSimulate(path, out);
@@ -265,4 +266,67 @@ TEST(Simulate, ReportsBlowUpAndKeepsFiniteRows) {
   ASSERT_GE(csv.rows.size(), 1u);
   for (const auto& row : csv.rows)
     for (double v : row) EXPECT_TRUE(std::isfinite(v));
+}
+
+namespace {
+/// A scenario with every key, on the sailing catamaran (rudders and a sail).
+const char* kEveryKey = R"(vessel: catamaran.yaml
+integrator: rk4
+attitude: quaternion
+model: 6dof
+step: 0.01
+duration: 1.0
+output_every: 10
+initial: {eta: [0, 0, 0, 0, 0, 0.5], nu: [0.5, 0, 0, 0, 0, 0], propeller_speed: [0, 0],
+          rudder_angle: 0.0, sail_angle: 0.2}
+commands: {rudder_angle: 0.1, sail_angle: 0.5, propeller_speed: [10, 10]}
+external_wrench: [1, 0, 0, 0, 0, 0]
+environment:
+  wind: {speed: 5.0, direction_from_deg: 90, reference_height: 10, roughness_length: 0.0002,
+         gusts: false, gust_components: 64, direction_std_deg: 5, direction_time_constant: 60,
+         seed: 1}
+  current: {speed: 0.5, direction_to_deg: 30, speed_std: 0.05, direction_std_deg: 5,
+            time_constant: 300, seed: 2}
+  waves: {significant_height: 0.3, peak_period: 3.0, direction_from_deg: 0, spectrum: jonswap,
+          gamma: 3.3, spreading_exponent: 2, components: 100, min_frequency_ratio: 0.5,
+          max_frequency_ratio: 4, seed: 3}
+)";
+}  // namespace
+
+TEST(Simulate, EveryScenarioKeyIsCheckedForTypeAndRange) {
+  const std::string path = writeTempFile("every.yaml", "");
+  const auto check = [&path](const YAML::Node& root) {
+    std::ofstream(path) << YAML::Dump(root) << "\n";
+    catamaran_sim::model::Scenario s;
+    catamaran_sim::model::Problems p;
+    std::vector<std::string> warnings;
+    catamaran_sim::model::loadScenario(path, CATAMARAN_SIM_CONFIG_DIR, &s, &p, &warnings);
+    for (const std::string& w : warnings) {  // "key = value is outside ...": it names the key too
+      const auto eq = w.find(" = ");
+      p.add(w.substr(0, eq), w.substr(eq + 3, w.find(' ', eq + 3) - eq - 3), "(a warning) " + w);
+    }
+    return p;
+  };
+  const int cases = test_support::expectEveryPlaceChecked(
+      YAML::Load(kEveryKey), check,
+      [](const std::string& k) { return k != "vessel" && k != "step" && k != "duration"; },
+      [](const std::string& k) {
+        return k == "integrator" || k == "attitude" || k == "model" || k == "environment.waves.spectrum";
+      });
+  // Files that are not scenarios, through the program: exit status 2, a line saying why, no CSV.
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"", "must be a YAML mapping of keys"},
+      {"- vessel\n- step\n", "must be a YAML mapping of keys"},
+      {"vessel: [otter_usv.yaml\n", "is not valid YAML"},
+      {"vessel: otter_usv.yaml\nstep: 0.01\nduration: 1\ninitial: 5\n", "initial = 5: must be a mapping"},
+      {"", "/nonexistent/scenario.yaml: (file) = /nonexistent/scenario.yaml: cannot be opened"}};
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string f = i + 1 < files.size() ? writeTempFile("bad.yaml", files[i].first)
+                                               : "/nonexistent/scenario.yaml";
+    const RunOutput r = runSimulate(f, path + ".csv");
+    EXPECT_EQ(r.status, 2) << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(files[i].second), std::string::npos) << r.stderr_text;
+    EXPECT_FALSE(exists(path + ".csv"));
+  }
+  std::printf("bad-input cases tried: %zu\n", cases + files.size());
 }
