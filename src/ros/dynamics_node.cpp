@@ -187,11 +187,18 @@ bool DynamicsNode::onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Re
     const auto& t = req.twist;
     const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
     const double v[] = {p.x, p.y, p.z, t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
-    bool finite = q.coeffs().allFinite();
-    for (double d : v) finite = finite && std::isfinite(d);
-    if (!finite || std::abs(q.norm() - 1.0) > 1e-6) {
+    // Within the limits of the odometry the other nodes accept (msg_conversions.h).
+    std::string problem = joinProblems(pointProblem(p, "pose.position", kMaxPosition, "m"),
+                                       joinProblems(vectorProblem(t.linear, "twist.linear", kMaxSpeed, "m/s"),
+                                                    vectorProblem(t.angular, "twist.angular", kMaxRate, "rad/s")));
+    if (!q.coeffs().allFinite() || !(std::abs(q.norm() - 1.0) <= 1e-6))
+      problem = joinProblems(problem, "pose.orientation = (" + model::formatNumber(o.w) + ", " +
+                                          model::formatNumber(o.x) + ", " + model::formatNumber(o.y) + ", " +
+                                          model::formatNumber(o.z) + "): must be a unit quaternion (|q| within 1e-6 of 1)");
+    if (!problem.empty()) {
       res.success = false;
-      res.message = "pose and twist must be finite and the orientation a unit quaternion (|q| within 1e-6 of 1)";
+      res.message = problem;
+      ROS_WARN("%s: reset refused: %s", name_.c_str(), problem.c_str());
       return true;
     }
     const Eigen::Quaterniond q_ned_frd = frames::enuFluToNedFrd(q.normalized());

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """rostest: ~reset returns the state exactly (to the initial state, bit for bit, and to a given
-pose and twist); ~pause stops sim time and un-pausing resumes it."""
+pose and twist); ~pause stops sim time and un-pausing resumes it; a pose or twist with a NaN,
+an Inf, a value beyond the limits or a non-unit orientation is refused, naming the field."""
 import math
 import os
 import sys
@@ -17,6 +18,7 @@ from std_srvs.srv import SetBool
 from catamaran_sim.srv import Reset, ResetRequest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bad_input_utils as b  # noqa: E402
 import sim_test_utils as u  # noqa: E402
 
 NS = "/catamaran"
@@ -94,7 +96,23 @@ class ResetPause(unittest.TestCase):
 
         bad = ResetRequest(to_initial=False)
         bad.pose.orientation.w = 2.0  # not a unit quaternion
-        self.assertFalse(self.reset(bad).success)
+        r = self.reset(bad)
+        self.assertFalse(r.success)
+        self.assertIn("pose.orientation = (2, 0, 0, 0): must be a unit quaternion", r.message)
+        # NaN, Inf or beyond the limits in any field of the pose or twist: refused, named.
+        cases = 0
+        for path, limit, unit in [("pose.position", 1e7, "m"), ("twist.linear", 1e3, "m/s"),
+                                  ("twist.angular", 1e3, "rad/s")]:
+            for axis in "xyz":
+                for v in b.bad_numbers(limit):
+                    bad = ResetRequest(to_initial=False)
+                    bad.pose.orientation.w = 1.0
+                    b.set_field(bad, path + "." + axis, v)
+                    r = self.reset(bad)
+                    self.assertFalse(r.success)
+                    self.assertIn(b.range_text(path + "." + axis, v, -limit, limit, unit), r.message)
+                    cases += 1
+        print("bad-input cases tried: %d" % (cases + 1))
 
 
 if __name__ == "__main__":
