@@ -44,22 +44,20 @@ bool DynamicsNode::readParams() {
   const double exchange_period = r.number("exchange_period", 0.0, 0.0, 3600.0, "s");
   duration_ = r.number("duration", 0.0, 0.0, 1e9, "s");
   end_linger_ = r.number("end_linger", 0.0, 0.0, 60.0, "s (wall)");
-  const std::string prefix = r.text("frame_prefix", "");
-  world_frame_ = r.text("world_frame", "world");
-  world_ned_frame_ = r.text("world_ned_frame", "world_ned");
-  base_frame_ = prefix + r.text("base_frame", "base_link");
-  base_frd_frame_ = prefix + r.text("base_frd_frame", "base_link_frd");
+  const std::string prefix = r.framePrefix("frame_prefix");
+  world_frame_ = r.frame("world_frame", "world");
+  world_ned_frame_ = r.frame("world_ned_frame", "world_ned");
+  base_frame_ = r.frame("base_frame", "base_link", prefix);
+  base_frd_frame_ = r.frame("base_frd_frame", "base_link_frd", prefix);
   model::parseIntegrator(r.text("integrator", "rk4", {"rk4", "semi_implicit_euler"}), &integrator_);
   model::parseAttitude(r.text("attitude", "quaternion", {"quaternion", "euler"}), &attitude_);
   // ~model: the hull model (planar_model.h); "vessel" (default) keeps the vessel file's.
   const std::string hull_model =
       r.text("model", "vessel", {"vessel", "6dof", "3dof", "3dof_simplified"});
-  const auto p0 = r.numbers("initial_position", {0, 0, 0}, "m, world ENU");
-  const auto rpy0 = r.numbers("initial_rpy", {0, 0, M_PI / 2}, "rad, base_link in world");
-  const auto tw0 = r.numbers("initial_twist", {0, 0, 0, 0, 0, 0}, "m/s, rad/s, base_link");
-  for (const std::string* f : {&world_frame_, &world_ned_frame_, &base_frame_, &base_frd_frame_})
-    if (f->empty() || f->find(' ') != std::string::npos)
-      r.problems().add("frame name", "'" + *f + "'", "must be non-empty, without spaces");
+  // The limits of the odometry the other nodes accept (msg_conversions.h).
+  const auto p0 = r.numbers("initial_position", {0, 0, 0}, "m, world ENU", kMaxPosition);
+  const auto rpy0 = r.numbers("initial_rpy", {0, 0, M_PI / 2}, "rad, base_link in world", kMaxAttitude);
+  const auto tw0 = r.numbers("initial_twist", {0, 0, 0, 0, 0, 0}, "m/s, rad/s, base_link", std::min(kMaxSpeed, kMaxRate));
 
   // Rates and periods must divide into steps: publish every N steps exactly.
   const auto stepsOf = [&](const char* key, double value, double period, const char* rule) {
@@ -161,11 +159,15 @@ void DynamicsNode::reject(HeldInput& in, const std::string& why) {
   }
 }
 
+std::string DynamicsNode::stampProblem(const ros::Time& stamp, const ros::Time& held) {
+  return "header.stamp = " + std::to_string(stamp.toSec()) + ": must not be older than the held one's " +
+         std::to_string(held.toSec()) + " [s]";
+}
+
 void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::ConstPtr& msg) {
-  if (!allFinite(msg->wrench)) return reject(in, "a NaN or Inf in the wrench; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != base_frame_)
-    return reject(in, "frame_id '" + msg->header.frame_id + "' is not '" + base_frame_ + "'");
-  if (in.received && msg->header.stamp < in.stamp) return reject(in, "stamp older than the held one");
+  const std::string problem = wrenchProblem(*msg, base_frame_);
+  if (!problem.empty()) return reject(in, problem + "; holding the last one");
+  if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
   in.value = wrenchMsgToFrd(msg->wrench);
   in.stamp = msg->header.stamp;
   in.received = true;
@@ -173,10 +175,9 @@ void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::C
 
 void DynamicsNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
   HeldInput& in = current_;
-  if (!allFinite(msg->vector)) return reject(in, "a NaN or Inf in the current; holding the last one");
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_)
-    return reject(in, "frame_id '" + msg->header.frame_id + "' is not '" + world_frame_ + "'");
-  if (in.received && msg->header.stamp < in.stamp) return reject(in, "stamp older than the held one");
+  const std::string problem = vectorProblem(*msg, world_frame_, kMaxCurrentSpeed, "m/s");
+  if (!problem.empty()) return reject(in, problem + "; holding the last one");
+  if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
   const Eigen::Vector3d ned = frames::enuToNed(fromMsg(msg->vector));
   in.value.setZero();
   in.value.head<2>() = ned.head<2>();  // the hull model takes the horizontal current only
@@ -203,11 +204,18 @@ bool DynamicsNode::onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Re
     const auto& t = req.twist;
     const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
     const double v[] = {p.x, p.y, p.z, t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
-    bool finite = q.coeffs().allFinite();
-    for (double d : v) finite = finite && std::isfinite(d);
-    if (!finite || std::abs(q.norm() - 1.0) > 1e-6) {
+    // Within the limits of the odometry the other nodes accept (msg_conversions.h).
+    std::string problem = joinProblems(pointProblem(p, "pose.position", kMaxPosition, "m"),
+                                       joinProblems(vectorProblem(t.linear, "twist.linear", kMaxSpeed, "m/s"),
+                                                    vectorProblem(t.angular, "twist.angular", kMaxRate, "rad/s")));
+    if (!q.coeffs().allFinite() || !(std::abs(q.norm() - 1.0) <= 1e-6))
+      problem = joinProblems(problem, "pose.orientation = (" + model::formatNumber(o.w) + ", " +
+                                          model::formatNumber(o.x) + ", " + model::formatNumber(o.y) + ", " +
+                                          model::formatNumber(o.z) + "): must be a unit quaternion (|q| within 1e-6 of 1)");
+    if (!problem.empty()) {
       res.success = false;
-      res.message = "pose and twist must be finite and the orientation a unit quaternion (|q| within 1e-6 of 1)";
+      res.message = problem;
+      ROS_WARN("%s: reset refused: %s", name_.c_str(), problem.c_str());
       return true;
     }
     const Eigen::Quaterniond q_ned_frd = frames::enuFluToNedFrd(q.normalized());
