@@ -56,6 +56,7 @@ add_library(catamaran_core STATIC
   src/model/vessel_config.cpp
   src/model/scenario.cpp
   src/model/simulation.cpp
+  src/model/capsize.cpp
   src/model/harmonic_process.cpp
   src/model/spectra.cpp
   src/model/environment_params.cpp

@@ -72,12 +72,20 @@ void Simulation::sampleEnvironment(double t) {
 RunResult Simulation::run(const std::function<void(const Row&)>& sink,
                           const std::function<void(double)>& progress) {
   RunResult result;
+  CapsizeDetector capsize;
+  capsize.update(0.0, x_, s_.attitude);  // a boat that starts inverted is reported at t = 0
+  const auto noteCapsize = [&](double t) {
+    const Vec3 e = eulerAngles(x_, s_.attitude);
+    result.capsizes.push_back({t, e(0), e(1)});
+  };
+  if (capsize.capsized()) noteCapsize(0.0);
   const long report_every = std::max(1L, s_.steps / 200);
   sampleEnvironment(0.0);
   sink(row(0));
   for (long k = 1; k <= s_.steps; ++k) {
     step(model_, s_.integrator, s_.attitude, inputs_, s_.step, x_);
     if (!x_.allFinite()) {
+      result.max_heel = capsize.maxHeel();
       result.finite = false;
       result.blowup_time = k * s_.step;
       return result;
@@ -90,10 +98,13 @@ RunResult Simulation::run(const std::function<void(const Row&)>& sink,
       psi_unwrapped_ += std::remainder(psi - psi_unwrapped_, 2.0 * M_PI);
     }
     result.steps_done = k;
+    if (capsize.update(k * s_.step, x_, s_.attitude) == CapsizeDetector::Event::kCapsized)
+      noteCapsize(k * s_.step);
     sampleEnvironment(k * s_.step);  // the inputs of the next step, and this row's columns
     if (k % s_.output_every == 0) sink(row(k));
     if (progress && k % report_every == 0) progress(static_cast<double>(k) / s_.steps);
   }
+  result.max_heel = capsize.maxHeel();
   return result;
 }
 

@@ -142,6 +142,10 @@ void ActuatorNode::onCommand(const catamaran_sim::ActuatorCommand::ConstPtr& msg
   ActuatorTargets c;
   const bool valid = checkCommand(*msg, &c);
   if (lockstep_ && command_period_ns_ > 0) {
+    if (commands_silent_)
+      ROS_INFO("%s: lockstep: a cmd again (stamped %.3f s): waiting for the cmd of each tick again", name_.c_str(),
+               msg->header.stamp.toSec());
+    commands_silent_ = false;
     // Takes effect at the odometry of its stamp (processPending), whatever the arrival time.
     command_at_[msg->header.stamp] = {valid, c};
     if (command_at_.size() > kMaxBuffered) command_at_.erase(command_at_.begin());
@@ -237,12 +241,26 @@ void ActuatorNode::processPending() {
   while (!pending_.empty()) {
     const ros::Time t = pending_.front()->header.stamp;
     if (isCommandTick(t) && command_at_.find(t) == command_at_.end()) {
-      // Wait for the command of this tick, unless a later one has arrived (this one skipped).
-      if (command_at_.empty() || command_at_.rbegin()->first < t) return;
+      // Wait for the command of this tick, unless a later one has arrived (this one skipped),
+      // or the command source is silent: the odometry has run on past this tick by more than
+      // command_timeout (the dynamics node stopped waiting for this node), so no command is
+      // coming and the failsafe is due; then no tick waits until a command arrives again.
+      const bool later = !command_at_.empty() && command_at_.rbegin()->first > t;
+      if (!later && !commands_silent_) {
+        if (!(pending_.back()->header.stamp - t > ros::Duration(command_timeout_))) return;
+        commands_silent_ = true;
+        ++silences_;
+        last_problem_ = "lockstep: no cmd for the tick at " + std::to_string(t.toSec()) + " s";
+        ROS_WARN("%s: lockstep: no cmd for the tick at t = %.3f s while the odometry ran on to %.3f s (more than "
+                 "command_timeout %s s): the command source is silent; not waiting for cmd until one arrives",
+                 name_.c_str(), t.toSec(), pending_.back()->header.stamp.toSec(), formatNumber(command_timeout_).c_str());
+      }
       ++command_missed_;
-      last_problem_ = "lockstep: no cmd stamped " + std::to_string(t.toSec()) + " s";
-      if (warn_missed_.due())
-        ROS_WARN("%s: %s; holding the last one (%lu so far)", name_.c_str(), last_problem_.c_str(), command_missed_);
+      if (!commands_silent_) {
+        last_problem_ = "lockstep: no cmd stamped " + std::to_string(t.toSec()) + " s";
+        if (warn_missed_.due())
+          ROS_WARN("%s: %s; holding the last one (%lu so far)", name_.c_str(), last_problem_.c_str(), command_missed_);
+      }
     }
     // Every buffered command up to t takes effect now, in stamp order (the newest wins).
     auto first = have_applied_ ? command_at_.upper_bound(command_applied_) : command_at_.begin();

@@ -123,6 +123,10 @@ class ActuatorNode {
   ros::Time command_applied_;         ///< stamp of the newest buffered command taken into force
   bool have_applied_ = false;
   unsigned long command_missed_ = 0;  ///< command ticks processed without their own cmd
+  /// lockstep_command_period: the odometry ran on past a tick without its cmd by more than
+  /// command_timeout (the command source died): ticks are not waited for until a cmd arrives
+  bool commands_silent_ = false;
+  unsigned long silences_ = 0;        ///< times the command source went silent
 
   // actuator state
   ActuatorTargets targets_;         ///< in force from the last odometry to the next

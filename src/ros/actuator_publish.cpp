@@ -91,6 +91,8 @@ void ActuatorNode::publishDiagnostics() {
   if (lockstep_ && command_period_ns_ > 0) {
     addValue(s, "odometry waiting (lockstep)", std::to_string(pending_.size()));
     addValue(s, "command ticks without their cmd", std::to_string(command_missed_));
+    addValue(s, "command source silent", commands_silent_ ? "true" : "false");
+    addValue(s, "command source silences", std::to_string(silences_));
   }
   addValue(s, "rudder angle [rad]", std::to_string(rudder_));
   addValue(s, "sail angle [rad]", std::to_string(sail_));

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "catamaran_sim/model/kinematics.h"
+#include "catamaran_sim/model/vessel_state.h"
 #include "catamaran_sim/model/vessel_config.h"
 #include "catamaran_sim/ros/frame_conversions.h"
 #include "catamaran_sim/ros/msg_conversions.h"
@@ -225,35 +226,111 @@ bool DynamicsNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::R
   return true;
 }
 
+uint32_t DynamicsNode::numPublishers(HeldInput& in) {
+  if (in.topic.empty()) in.topic = nh_.resolveName(in.name);
+  for (const ros::Subscriber& s : subs_)
+    if (s.getTopic() == in.topic) return s.getNumPublishers();
+  return 0;
+}
+
 void DynamicsNode::waitForLockstepInputs() {
   const ros::Time t = simTime();
-  const auto arrived = [&](const HeldInput* in) {
-    return !in->required_in_lockstep || (in->received && in->stamp == t);
+  const auto names = [](const std::vector<HeldInput*>& v) {
+    std::string s;
+    for (const HeldInput* in : v) s += (s.empty() ? "" : ", ") + in->name;
+    return s;
+  };
+  // An absent input is back with its first message stamped after its outage began (it answers
+  // the odometry again): from this step on it is waited for again.
+  std::vector<HeldInput*> back;
+  for (HeldInput* in : inputs_) {
+    if (!in->required_in_lockstep || !in->absent || !in->received || in->stamp <= in->absent_since) continue;
+    in->absent = false;
+    ++in->returns;
+    if (in->outage_warned) back.push_back(in);
+  }
+  if (!back.empty()) {
+    last_problem_ = "lockstep: " + names(back) + " answering again at t = " + std::to_string(t.toSec()) + " s";
+    ROS_INFO("%s: lockstep: %s answering again (last stamp %.3f s); waiting for it again from t = %.3f s",
+             name_.c_str(), names(back).c_str(), back.front()->stamp.toSec(), t.toSec());
+  }
+
+  const auto waited = [](const HeldInput* in) { return in->required_in_lockstep && !in->absent; };
+  const auto arrived = [&](const HeldInput* in) { return !waited(in) || (in->received && in->stamp == t); };
+  std::vector<HeldInput*> gone;  // marked absent in this wait
+  std::string why;
+  const auto markAbsent = [&](HeldInput* in, const std::string& reason) {
+    in->absent = true;
+    in->absent_since = t;
+    ++in->outages;
+    gone.push_back(in);
+    why += (why.empty() ? "" : "; ") + in->name + ": " + reason;
   };
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_);
   // Until every required input has answered once, a peer may still be connecting and miss
   // an odometry message: re-send the same state (same stamp) every 0.2 s while waiting.
   bool starting = false;
-  for (const HeldInput* in : inputs_) starting = starting || (in->required_in_lockstep && !in->received);
+  for (const HeldInput* in : inputs_) starting = starting || (waited(in) && !in->received);
   ros::WallTime resend = ros::WallTime::now() + ros::WallDuration(0.2);
+  bool timed_out = false;
   for (;;) {
     bool all = true;
-    for (const HeldInput* in : inputs_) all = all && arrived(in);
-    if (all || !ros::ok()) return;
+    for (HeldInput* in : inputs_) {
+      // A peer that had answered and whose publisher has gone (shut down, or the master told
+      // us it left) is absent at once: no wait for it.
+      if (!arrived(in) && in->received && numPublishers(*in) == 0) markAbsent(in, "its publisher is gone");
+      all = all && arrived(in);
+    }
+    if (all || !ros::ok()) break;
     const ros::WallTime now = ros::WallTime::now();
-    if (now >= deadline) break;
+    if (now >= deadline) {
+      timed_out = true;
+      break;
+    }
     if (starting && now >= resend) {
       publishState();
       resend = now + ros::WallDuration(0.2);
     }
-    queue_.callAvailable(std::min(deadline, resend) - now);
+    // Wake at least every 50 ms to notice a publisher that has gone.
+    queue_.callAvailable(std::min({deadline, resend, now + ros::WallDuration(0.05)}) - now);
   }
-  for (HeldInput* in : inputs_) {
-    if (arrived(in)) continue;
-    if (in->timeouts++ == 0)
-      ROS_WARN("%s: lockstep: no %s stamped %.3f s within %.3f s; holding the last value (warned once)",
-               name_.c_str(), in->name.c_str(), t.toSec(), lockstep_timeout_);
-    last_problem_ = "lockstep timeout waiting for " + in->name;
+  if (timed_out)
+    for (HeldInput* in : inputs_) {
+      if (arrived(in)) continue;
+      ++in->timeouts;
+      markAbsent(in, "nothing stamped " + std::to_string(t.toSec()) + " s within " +
+                         model::formatNumber(lockstep_timeout_) + " s");
+    }
+  for (HeldInput* in : inputs_)
+    if (in->required_in_lockstep && in->absent) ++in->not_waited;
+  if (gone.empty()) return;
+  // One line per outage; outages that follow each other within the throttle period (a peer
+  // slower than lockstep_timeout) are counted in the diagnostics, not printed.
+  const ros::WallTime now = ros::WallTime::now();
+  const bool warn = last_outage_warn_wall_.isZero() || (now - last_outage_warn_wall_).toSec() >= kWarnPeriod;
+  for (HeldInput* in : gone) in->outage_warned = warn;
+  last_problem_ = "lockstep: absent since t = " + std::to_string(t.toSec()) + " s: " + why;
+  if (!warn) return;
+  last_outage_warn_wall_ = now;
+  ROS_WARN("%s: lockstep: %s absent at t = %.3f s (%s); holding the last value and stepping on without "
+           "waiting for it until it answers again (warned once per outage)",
+           name_.c_str(), names(gone).c_str(), t.toSec(), why.c_str());
+}
+
+void DynamicsNode::checkCapsize() {
+  const auto e = capsize_.update(simTime().toSec(), x_, attitude_);
+  if (e == model::CapsizeDetector::Event::kNone) return;
+  const model::Vec3 a = model::eulerAngles(x_, attitude_);
+  constexpr double deg = 180.0 / M_PI;
+  if (e == model::CapsizeDetector::Event::kCapsized) {
+    last_problem_ = "capsized at t = " + std::to_string(simTime().toSec()) + " s";
+    ROS_WARN("%s: capsized at t = %.3f s: roll %.1f deg, pitch %.1f deg (heel beyond %.0f deg; capsize %lu); "
+             "reported again only after the boat is back within %.0f deg of upright",
+             name_.c_str(), simTime().toSec(), a(0) * deg, a(1) * deg, capsize_.capsizeAngle() * deg,
+             capsize_.count(), capsize_.uprightAngle() * deg);
+  } else {
+    ROS_INFO("%s: upright again at t = %.3f s (heel within %.0f deg): capsize detection re-armed", name_.c_str(),
+             simTime().toSec(), capsize_.uprightAngle() * deg);
   }
 }
 
@@ -300,6 +377,7 @@ int DynamicsNode::run() {
       continue;
     }
     ++k_;
+    checkCapsize();
   }
   if (end_k && k_ >= end_k) {
     publishState();  // the final state at t = duration

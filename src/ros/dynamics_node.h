@@ -17,8 +17,10 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "catamaran_sim/model/capsize.h"
 #include "catamaran_sim/model/integrator.h"
 #include "catamaran_sim/model/vessel_model.h"
 
@@ -26,7 +28,12 @@ namespace catamaran_sim {
 namespace ros_glue {
 
 /// \brief One subscribed input: its latest accepted value, stamp and counters.
+/// In lockstep a required input that has not answered within ~lockstep_timeout (or whose
+/// publisher has gone, after it had answered) is marked absent: its last value is held and it
+/// is not waited for until a message from it stamped after the outage began arrives; then it
+/// is waited for again (waitForLockstepInputs).
 struct HeldInput {
+  explicit HeldInput(std::string n) : name(std::move(n)) {}
   std::string name;
   model::Vec6 value = model::Vec6::Zero();  ///< wrench FRD [N, N m], or current NED in [0..1]
   ros::Time stamp{};                        ///< stamp of the held value
@@ -34,6 +41,14 @@ struct HeldInput {
   bool required_in_lockstep = false;
   unsigned long rejected = 0;               ///< messages refused (non-finite, wrong frame)
   unsigned long timeouts = 0;               ///< lockstep waits that gave up on this input
+  // lockstep outages
+  bool absent = false;                      ///< not waited for: timed out or no publisher
+  ros::Time absent_since{};                 ///< the odometry stamp it was marked absent at
+  unsigned long outages = 0;                ///< times it was marked absent
+  unsigned long returns = 0;                ///< times it answered again after an outage
+  unsigned long not_waited = 0;             ///< odometry messages not waited for (absent)
+  bool outage_warned = false;               ///< the current outage was logged (throttle)
+  std::string topic;                        ///< resolved topic name (set at the first wait)
 };
 
 class DynamicsNode {
@@ -56,6 +71,10 @@ class DynamicsNode {
   bool onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Reset::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   void waitForLockstepInputs();
+  /// \brief Publishers of an input's topic that the subscriber is connected to.
+  uint32_t numPublishers(HeldInput& in);
+  /// \brief Capsize detection (model/capsize.h) after each step: one log line per capsize.
+  void checkCapsize();
   void waitUntilDue();
   model::Inputs currentInputs() const;
   // output (dynamics_publish.cpp)
@@ -95,9 +114,9 @@ class DynamicsNode {
   std::string last_problem_;
   ros::Time clock_in_;              ///< latest /clock when following another clock owner
 
-  HeldInput actuator_{"actuator_wrench", {}, {}, false, false, 0, 0};
-  HeldInput disturbance_{"disturbance_wrench", {}, {}, false, false, 0, 0};
-  HeldInput current_{"current", {}, {}, false, false, 0, 0};
+  HeldInput actuator_{"actuator_wrench"};
+  HeldInput disturbance_{"disturbance_wrench"};
+  HeldInput current_{"current"};
   std::vector<HeldInput*> inputs_{&actuator_, &disturbance_, &current_};
 
   // pacing and statistics
@@ -107,6 +126,8 @@ class DynamicsNode {
   uint64_t stats_k_ = 0;
   double achieved_rate_ = 0.0, achieved_rtf_ = 0.0;
   ros::WallTime last_warn_wall_;
+  ros::WallTime last_outage_warn_wall_;  ///< lockstep outage warnings, throttled in wall time
+  model::CapsizeDetector capsize_;
 
   ros::Publisher odom_pub_, accel_pub_, forces_pub_, clock_pub_, diag_pub_;
   std::vector<ros::Publisher> part_pubs_;

@@ -135,13 +135,21 @@ void DynamicsNode::publishDiagnostics(bool force) {
   s.name = name_ + ": simulation";
   s.hardware_id = "catamaran_sim";
   unsigned long rejected = 0, timeouts = 0;
+  std::string absent;
   for (const HeldInput* in : inputs_) {
     rejected += in->rejected;
     timeouts += in->timeouts;
+    if (in->required_in_lockstep && in->absent) absent += (absent.empty() ? "" : ", ") + in->name;
   }
   if (failed_) {
     s.level = diagnostic_msgs::DiagnosticStatus::ERROR;
     s.message = "integration stopped: non-finite state";
+  } else if (!absent.empty()) {
+    s.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    s.message = "lockstep inputs absent (last values held): " + absent;
+  } else if (capsize_.capsized()) {
+    s.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    s.message = "capsized";
   } else if (rejected || timeouts) {
     s.level = diagnostic_msgs::DiagnosticStatus::WARN;
     s.message = "inputs rejected or late";
@@ -156,7 +164,16 @@ void DynamicsNode::publishDiagnostics(bool force) {
   for (const HeldInput* in : inputs_) {
     addValue(s, in->name + " rejected", std::to_string(in->rejected));
     addValue(s, in->name + " lockstep timeouts", std::to_string(in->timeouts));
+    if (!in->required_in_lockstep) continue;
+    addValue(s, in->name + " absent", in->absent ? "true" : "false");
+    addValue(s, in->name + " outages", std::to_string(in->outages));
+    addValue(s, in->name + " returns", std::to_string(in->returns));
+    addValue(s, in->name + " odometry not waited for", std::to_string(in->not_waited));
   }
+  addValue(s, "capsized", capsize_.capsized() ? "true" : "false");
+  addValue(s, "capsizes", std::to_string(capsize_.count()));
+  addValue(s, "last capsize at [s]", capsize_.count() ? std::to_string(capsize_.lastCapsizeTime()) : "never");
+  addValue(s, "largest heel [deg]", std::to_string(capsize_.maxHeel() * 180.0 / M_PI));
   addValue(s, "last problem", last_problem_.empty() ? "none" : last_problem_);
   arr.status.push_back(s);
   diag_pub_.publish(arr);

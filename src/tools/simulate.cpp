@@ -1,6 +1,7 @@
 // simulate: runs a scenario YAML with the catamaran_sim core, no ROS master needed, and writes
 // a CSV (DESIGN.md §6). Exit status: 0 done, 1 I/O error, 2 bad usage or bad input (one line
 // per problem, no CSV written), 3 numerical blow-up (rows up to it are kept, reported).
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -79,6 +80,14 @@ int main(int argc, char** argv) {
   };
   const cm::RunResult res = sim.run(write, [&](double f) { bar.update(f); });
   bar.finish();
+  // Each capsize once (model/capsize.h): the detector re-arms only when the boat is upright again.
+  for (const cm::CapsizeEvent& c : res.capsizes)
+    std::fprintf(stderr,
+                 "simulate: capsized at t = %.6g s: roll %.1f deg, pitch %.1f deg (heel beyond %.0f deg; "
+                 "reported again only after the boat is back within %.0f deg of upright)\n",
+                 c.time, c.roll * 180.0 / M_PI, c.pitch * 180.0 / M_PI,
+                 cm::CapsizeDetector::kDefaultCapsizeAngle * 180.0 / M_PI,
+                 cm::CapsizeDetector::kDefaultUprightAngle * 180.0 / M_PI);
   if (!csv.commit()) {
     std::fprintf(stderr, "simulate: writing %s failed: %s\n", out_path.c_str(), std::strerror(errno));
     return 1;
@@ -93,5 +102,8 @@ int main(int argc, char** argv) {
   if (!quiet)
     std::fprintf(stderr, "simulate: %ld steps of %g s (%g s) -> %s\n", scenario.steps, scenario.step,
                  scenario.duration, out_path.c_str());
+  if (!quiet && !res.capsizes.empty())
+    std::fprintf(stderr, "simulate: %zu capsize(s); largest heel %.1f deg\n", res.capsizes.size(),
+                 res.max_heel * 180.0 / M_PI);
   return 0;
 }

@@ -1,6 +1,6 @@
 /// \file simulation.h
 /// \brief Runs a Scenario with the core: fixed steps t_k = k h, a row every `output_every`
-/// steps (row 0 is the initial state), blow-up detection after every step. Wind, current and
+/// steps (row 0 is the initial state), blow-up and capsize detection after every step. Wind, current and
 /// the disturbances are evaluated at the state of t_k and held over the step k -> k+1, as the
 /// nodes do.
 #pragma once
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "catamaran_sim/model/capsize.h"
 #include "catamaran_sim/model/environment.h"
 #include "catamaran_sim/model/scenario.h"
 #include "catamaran_sim/model/vessel_model.h"
@@ -28,10 +29,18 @@ using Row = std::array<double, 22>;
 /// \brief Column names of Row, in order.
 extern const char* const kRowColumns[22];
 
+/// \brief A capsize (capsize.h): reported once, when the heel first passes 90 deg.
+struct CapsizeEvent {
+  double time = 0.0;              ///< [s]
+  double roll = 0.0, pitch = 0.0;  ///< zyx Euler angles of that state [rad]
+};
+
 struct RunResult {
   bool finite = true;        ///< false if the state became non-finite
   long steps_done = 0;       ///< steps integrated with a finite result
   double blowup_time = 0.0;  ///< time of the first non-finite state [s]
+  std::vector<CapsizeEvent> capsizes;  ///< each capsize once (re-armed when back upright)
+  double max_heel = 0.0;     ///< largest heel of the run [rad] (capsize.h)
 };
 
 class Simulation {
