@@ -61,3 +61,101 @@ def diag_values(array_msg, name_part):
         if name_part in s.name:
             return {kv.key: kv.value for kv in s.values}, s.level, s.message
     return None, None, None
+
+
+# ---- fault tests: the graph, node processes, /rosout, finiteness -------------------------------
+
+def start_when_wired(namespace="/catamaran", wall_timeout=60.0):
+    """Waits until every subscriber of the namespace's topics (this test's among them) is
+    connected to its publishers, as scripts/record_run.py does before recording, then
+    un-pauses the dynamics node (launched with ~start_paused)."""
+    import os
+    import sys
+    import rosgraph
+    from std_srvs.srv import SetBool
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+    from record_run import unconnected  # noqa: E402
+    service = namespace + "/dynamics_node/pause"
+    rospy.wait_for_service(service, wall_timeout)
+    master = rosgraph.Master(rospy.get_name())
+    wait_for(lambda: not unconnected(master, namespace, rospy.get_name()), wall_timeout, "the graph to be wired")
+    rospy.ServiceProxy(service, SetBool)(False)
+
+
+def node_pid(name):
+    """The process id of a running node, from its own XML-RPC API."""
+    import rosgraph
+    from xmlrpc.client import ServerProxy
+    uri = rosgraph.Master(rospy.get_name()).lookupNode(name)
+    code, _, pid = ServerProxy(uri).getPid(rospy.get_name())
+    if code != 1:
+        raise AssertionError("%s does not answer getPid" % name)
+    return pid
+
+
+def node_alive(name):
+    try:
+        import os
+        os.kill(node_pid(name), 0)
+        return True
+    except Exception:  # not registered, not answering, or the process is gone
+        return False
+
+
+def start_node(node_type, name, namespace, log_path):
+    """Starts a node of this package (its private parameters are still on the server, so it
+    comes back as it was launched); returns the Popen. The caller stops it."""
+    import os
+    import subprocess
+    env = dict(os.environ, ROS_NAMESPACE=namespace)
+    log = open(log_path, "w")
+    return subprocess.Popen(["rosrun", "catamaran_sim", node_type, "__name:=" + name], env=env,
+                            stdout=log, stderr=subprocess.STDOUT)
+
+
+def stop_process(proc):
+    import signal
+    if proc is not None and proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except Exception:
+            proc.kill()
+
+
+class Rosout:
+    """Every /rosout line with its wall arrival time, for counting lines per node and window."""
+
+    def __init__(self):
+        import threading
+        from rosgraph_msgs.msg import Log
+        self.lock = threading.Lock()
+        self.lines = []  # (wall time, Log)
+        self.sub = rospy.Subscriber("/rosout", Log, self._add, queue_size=None)
+
+    def _add(self, m):
+        with self.lock:
+            self.lines.append((time.time(), m))
+
+    def select(self, node=None, level=None, contains=None, since=0.0, until=float("inf"), exclude=()):
+        with self.lock:
+            return [m for w, m in self.lines if since <= w < until and (node is None or m.name == node) and
+                    (level is None or m.level == level) and (contains is None or contains in m.msg) and
+                    m.name not in exclude]
+
+
+def non_finite(msg, path=""):
+    """The first non-finite float in a message (recursively), as 'field = value', or None."""
+    if isinstance(msg, float):
+        return None if math.isfinite(msg) else "%s = %r" % (path, msg)
+    if isinstance(msg, (list, tuple)):
+        for i, v in enumerate(msg):
+            bad = non_finite(v, "%s[%d]" % (path, i))
+            if bad:
+                return bad
+        return None
+    for slot in getattr(msg, "__slots__", ()):
+        bad = non_finite(getattr(msg, slot), path + "." + slot if path else slot)
+        if bad:
+            return bad
+    return None

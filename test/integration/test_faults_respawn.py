@@ -1,0 +1,212 @@
+#!/usr/bin/env python3
+"""rostest (faults_respawn.test): peers of the dynamics node die and come back in the middle of
+a lockstep run at real-time factor 1 with ~lockstep_timeout 0.3 s.
+(1) actuator_node is killed (SIGKILL: a crash, it stays registered) and started again 1 s
+later; (2) environment_node is shut down (rosnode kill: its publishers go) and started again.
+In each outage the dynamics node waits for the missing inputs once, warns once and steps on at
+its real-time factor, holding their last values (not one step per timeout); when the peer
+answers again lockstep resumes: every odometry stamp is answered by it again. The restarted
+actuator node starts in its failsafe and stays there until it hears a command. Odometry stays
+finite throughout."""
+import os
+import signal
+import sys
+import threading
+import time
+import unittest
+
+import rosnode
+import rospy
+import rostest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Log
+
+from catamaran_sim.msg import ActuatorCommand, ActuatorState
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sim_test_utils as u  # noqa: E402
+
+NS = "/catamaran"
+DYN = NS + "/dynamics_node"
+TIMEOUT = 0.3     # ~lockstep_timeout of faults_respawn.test [s wall]
+STEP = 0.01       # [s]; odometry every step
+OUTAGE = 1.0      # [s wall] from the kill to the start of the new process (which takes ~1.5 s more)
+LOG_DIR = os.environ.get("ROS_HOME", "/tmp")
+
+
+class Faults(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.lock = threading.Lock()
+        cls.topics = {}
+        cls.procs = []
+        cls.rosout = u.Rosout()
+        cls.diag = None
+        for name, typ in (("odom", Odometry), ("actuator_wrench", WrenchStamped),
+                          ("disturbance_wrench", WrenchStamped), ("current", Vector3Stamped),
+                          ("actuator_state", ActuatorState)):
+            cls.topics[name] = []
+            rospy.Subscriber(NS + "/" + name, typ, lambda m, n=name: cls._add(n, m), queue_size=None)
+        rospy.Subscriber("/diagnostics", DiagnosticArray, cls._on_diag, queue_size=None)
+        cls.cmd_pub = rospy.Publisher(NS + "/cmd", ActuatorCommand, queue_size=10)
+        cls.commanding = threading.Event()
+        cls.commanding.set()
+        u.start_when_wired(NS)
+        threading.Thread(target=cls._command_stream, daemon=True).start()
+        u.wait_for(lambda: cls.last("odom") and cls.last("odom").header.stamp.to_sec() > 1.0, 30,
+                   "1 s of the run")
+
+    @classmethod
+    def tearDownClass(cls):
+        for p in cls.procs:
+            u.stop_process(p)
+
+    @classmethod
+    def _add(cls, name, m):
+        with cls.lock:
+            cls.topics[name].append((time.time(), m))
+
+    @classmethod
+    def _on_diag(cls, arr):
+        values, _, _ = u.diag_values(arr, DYN + ":")
+        if values is not None:
+            cls.diag = values
+
+    @classmethod
+    def last(cls, name):
+        with cls.lock:
+            return cls.topics[name][-1][1] if cls.topics[name] else None
+
+    @classmethod
+    def since(cls, name, wall):
+        with cls.lock:
+            return [(w, m) for w, m in cls.topics[name] if w >= wall]
+
+    @classmethod
+    def _command_stream(cls):
+        c = ActuatorCommand()
+        c.header.frame_id = "catamaran/base_link"
+        c.rudder_angle, c.sail_angle = 0.1, 0.6
+        while not rospy.is_shutdown():
+            if cls.commanding.is_set():
+                c.header.stamp = rospy.Time.now()
+                cls.cmd_pub.publish(c)
+            try:
+                rospy.sleep(0.05)
+            except rospy.ROSInterruptException:
+                return
+
+    def assert_finite_odometry(self):
+        for _, m in self.since("odom", 0.0):
+            bad = u.non_finite(m)
+            self.assertIsNone(bad, "non-finite odometry at %.3f s: %s" % (m.header.stamp.to_sec(), bad))
+
+    def outage(self, kill, node_type, inputs):
+        """Kills a node with `kill`, starts it again after OUTAGE s, waits until every input in
+        `inputs` is back; returns the wall and sim times of kill and return."""
+        before = {k: (int(self.diag[k + " outages"]), int(self.diag[k + " returns"])) for k in inputs}
+        w_kill = time.time()
+        s_kill = self.last("odom").header.stamp.to_sec()
+        kill()
+        time.sleep(OUTAGE)
+        self.procs.append(u.start_node(node_type, node_type, NS,
+                                       os.path.join(LOG_DIR, "faults_%s_%d.log" % (node_type, len(self.procs)))))
+
+        def back():
+            d = self.diag
+            return all(d[k + " absent"] == "false" and int(d[k + " outages"]) == before[k][0] + 1 and
+                       int(d[k + " returns"]) == before[k][1] + 1 for k in inputs)
+        # The first answer of the new process marks the return; the diagnostics confirm it.
+        u.wait_for(lambda: all(self.since(k, w_kill + OUTAGE) for k in inputs), 30, "the answers of the new " + node_type)
+        w_back = min(self.since(k, w_kill + OUTAGE)[0][0] for k in inputs)
+        s_back = min(self.since(k, w_kill + OUTAGE)[0][1].header.stamp.to_sec() for k in inputs)
+        u.wait_for(back, 10, "the diagnostics to show %s back" % ", ".join(inputs))
+        return w_kill, s_kill, w_back, s_back
+
+    def check_outage(self, what, w_kill, s_kill, w_back, s_back, inputs):
+        wall = w_back - w_kill
+        # Sim time during the outage, from the odometry that arrived in it.
+        during = [m.header.stamp.to_sec() for w, m in self.since("odom", w_kill) if w <= w_back]
+        advanced = max(during) - s_kill
+        crawl = wall / TIMEOUT * STEP  # one step per timeout: the behaviour this replaces
+        warns = self.rosout.select(node=DYN, level=Log.WARN, contains="absent", since=w_kill)
+        infos = self.rosout.select(node=DYN, level=Log.INFO, contains="answering again", since=w_kill)
+        print("[ measured ] %s: outage %.2f s wall, sim time advanced %.2f s in it (real-time factor 1: %.2f "
+              "expected; a crawl of one step per %.1f s timeout: %.3f s); %d WARN and %d INFO lines from the "
+              "dynamics node: %s" % (what, wall, advanced, wall, TIMEOUT, crawl, len(warns), len(infos),
+                                     " | ".join(m.msg for m in warns + infos)))
+        self.assertEqual(len(warns), 1, "one warning per outage")
+        for k in inputs:
+            self.assertIn(k, warns[0].msg)
+        self.assertGreaterEqual(len(infos), 1, "the return is logged")
+        self.assertLessEqual(len(infos), len(inputs))
+        # At real-time factor 1 sim time keeps pace with the wall clock, but for the one timeout.
+        self.assertGreater(advanced, 0.8 * (wall - TIMEOUT) - 0.1)
+        self.assertGreater(advanced, 20 * crawl)
+        self.assertLess(s_back - s_kill, wall + 0.5, "no faster than real time either")
+
+    def check_lockstep(self, w_from, inputs, seconds=1.0):
+        """Over `seconds` of sim time after wall time w_from: the odometry stamps are every step,
+        and each input answers exactly those stamps."""
+        t0 = self.last("odom").header.stamp.to_sec()
+        u.wait_for(lambda: self.last("odom").header.stamp.to_sec() > t0 + seconds + 0.2, 30, "the run to go on")
+        odom = [m.header.stamp.to_nsec() for _, m in self.since("odom", w_from)]  # no earlier stamp: see t0
+        window = [s for s in odom if t0 * 1e9 < s <= (t0 + seconds) * 1e9]
+        self.assertGreater(len(window), 0.9 * seconds / STEP)
+        steps = {b - a for a, b in zip(window, window[1:])}
+        self.assertEqual(steps, {int(STEP * 1e9)}, "odometry every step, no gap and no repeat")
+        for k in inputs:
+            got = [m.header.stamp.to_nsec() for _, m in self.since(k, 0.0)]  # by stamp (arrival order differs)
+            got = [s for s in got if window[0] <= s <= window[-1]]
+            self.assertEqual(got, window, "%s answers every odometry stamp, in order" % k)
+        return len(window)
+
+    def test_1_actuator_node_crash_and_respawn(self):
+        self.commanding.clear()  # no command from here: the new node must start in its failsafe
+        pid = u.node_pid(NS + "/actuator_node")
+        self.assertFalse(self.last("actuator_state").failsafe, "commanded before the crash")
+        w_kill, s_kill, w_back, s_back = self.outage(lambda: os.kill(pid, signal.SIGKILL), "actuator_node",
+                                                     ["actuator_wrench"])
+        self.check_outage("actuator_node killed", w_kill, s_kill, w_back, s_back, ["actuator_wrench"])
+        # The new node: failsafe from its first message, rudders centred, until a command.
+        u.wait_for(lambda: self.last("odom").header.stamp.to_sec() > s_back + 0.5, 30, "0.5 s after the return")
+        fresh = [m for _, m in self.since("actuator_state", w_kill + OUTAGE)]
+        self.assertGreater(len(fresh), 40)
+        self.assertTrue(all(s.failsafe and s.rudder_angle == 0.0 for s in fresh),
+                        "the new actuator node is in its failsafe until it hears a command")
+        w_cmd = time.time()
+        self.commanding.set()
+        u.wait_for(lambda: any(not m.failsafe for _, m in self.since("actuator_state", w_cmd)), 20,
+                   "the failsafe to clear on a command")
+        u.wait_for(lambda: abs(self.last("actuator_state").rudder_angle - 0.1) < 1e-3, 20, "the rudder at 0.1 rad")
+        n = self.check_lockstep(w_back, ["actuator_wrench", "disturbance_wrench", "current"])
+        print("[ measured ] new actuator_node: %d states in failsafe before the first command; then %d odometry "
+              "stamps in a row each answered by actuator_wrench, disturbance_wrench and current"
+              % (len(fresh), n))
+        self.assertEqual((int(self.diag["actuator_wrench outages"]), int(self.diag["actuator_wrench returns"])),
+                         (1, 1))
+        self.assert_finite_odometry()
+
+    def test_2_environment_node_shutdown_and_respawn(self):
+        inputs = ["disturbance_wrench", "current"]
+        # The actuator node waits for the wind of each stamp (lockstep_environment): it falls
+        # silent with the environment and comes back after it.
+        w_kill, s_kill, w_back, s_back = self.outage(lambda: rosnode.kill_nodes([NS + "/environment_node"]),
+                                                     "environment_node", inputs)
+        u.wait_for(lambda: self.diag["actuator_wrench absent"] == "false", 20, "actuator_wrench back")
+        self.check_outage("environment_node shut down", w_kill, s_kill, w_back, s_back,
+                          inputs + ["actuator_wrench"])
+        n = self.check_lockstep(time.time(), inputs + ["actuator_wrench"])
+        print("[ measured ] after the environment's return: %d odometry stamps in a row answered by every input; "
+              "outages %s" % (n, {k: self.diag[k + " outages"] for k in inputs + ["actuator_wrench"]}))
+        for k in inputs:
+            self.assertEqual((int(self.diag[k + " outages"]), int(self.diag[k + " returns"])), (1, 1))
+        self.assertEqual(int(self.diag["actuator_wrench outages"]), 2)
+        self.assert_finite_odometry()
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_faults_respawn")
+    rostest.rosrun("catamaran_sim", "test_faults_respawn", Faults)
