@@ -159,3 +159,69 @@ def non_finite(msg, path=""):
         if bad:
             return bad
     return None
+
+
+class Recorder:
+    """Every message of some topics with its wall arrival time; with all_of=NAMESPACE, every
+    topic published under it (message classes from the master), each checked for non-finite
+    numbers as it arrives (the first one per topic kept in .bad)."""
+
+    def __init__(self, topics=(), all_of=None, keep=None):
+        import threading
+        self.lock = threading.Lock()
+        self.msgs, self.bad, self.counts = {}, {}, {}
+        self.keep = keep  # topics whose messages are stored (None: all)
+        for name, typ in topics:
+            self._subscribe(name, typ)
+        if all_of:
+            import rosgraph
+            import roslib.message
+            for name, typ in rosgraph.Master(rospy.get_name()).getTopicTypes():
+                if name.startswith(all_of + "/") and name not in self.msgs:
+                    self._subscribe(name, roslib.message.get_message_class(typ))
+
+    def _subscribe(self, name, typ):
+        self.msgs[name] = []
+        self.counts[name] = 0
+        rospy.Subscriber(name, typ, lambda m, n=name: self._add(n, m), queue_size=None)
+
+    def _add(self, name, m):
+        bad = non_finite(m)
+        with self.lock:
+            self.counts[name] += 1
+            if bad and name not in self.bad:
+                self.bad[name] = bad
+            if self.keep is None or name in self.keep:
+                self.msgs[name].append((time.time(), m))
+
+    def last(self, name):
+        with self.lock:
+            return self.msgs[name][-1][1] if self.msgs[name] else None
+
+    def since(self, name, wall):
+        with self.lock:
+            return [(w, m) for w, m in self.msgs[name] if w >= wall]
+
+    def stamps(self, name):
+        with self.lock:
+            return [m.header.stamp.to_nsec() for _, m in self.msgs[name]]
+
+
+def lockstep_problems(rec, odom, answers, t0, t1, step, period=None):
+    """Within sim time (t0, t1]: the odometry stamps are every `step` without a gap or repeat,
+    and each topic of `answers` carries exactly those stamps (or, with `period`, exactly the
+    multiples of it among them). Returns (number of odometry stamps, list of problems)."""
+    window = sorted(s for s in rec.stamps(odom) if t0 * 1e9 < s <= t1 * 1e9)
+    problems = []
+    if len(window) < 0.9 * (t1 - t0) / step:
+        problems.append("only %d odometry stamps in (%.2f, %.2f] s" % (len(window), t0, t1))
+        return len(window), problems
+    if {b - a for a, b in zip(window, window[1:])} != {int(round(step * 1e9))}:
+        problems.append("odometry stamps not every step in (%.2f, %.2f] s" % (t0, t1))
+    for name in answers:
+        want = [s for s in window if period is None or s % int(round(period * 1e9)) == 0]
+        got = [s for s in rec.stamps(name) if window[0] <= s <= window[-1]]
+        if got != want:
+            missing = sorted(set(want) - set(got))[:3]
+            problems.append("%s: %d stamps, %d wanted (missing e.g. %s)" % (name, len(got), len(want), missing))
+    return len(window), problems

@@ -6,8 +6,8 @@ later; (2) environment_node is shut down (rosnode kill: its publishers go) and s
 In each outage the dynamics node waits for the missing inputs once, warns once and steps on at
 its real-time factor, holding their last values (not one step per timeout); when the peer
 answers again lockstep resumes: every odometry stamp is answered by it again. The restarted
-actuator node starts in its failsafe and stays there until it hears a command. Odometry stays
-finite throughout."""
+actuator node starts in its failsafe and stays there until it hears a command. Odometry,
+wrenches, current and actuator states stay finite throughout."""
 import os
 import signal
 import sys
@@ -39,16 +39,12 @@ LOG_DIR = os.environ.get("ROS_HOME", "/tmp")
 class Faults(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.lock = threading.Lock()
-        cls.topics = {}
         cls.procs = []
         cls.rosout = u.Rosout()
         cls.diag = None
-        for name, typ in (("odom", Odometry), ("actuator_wrench", WrenchStamped),
-                          ("disturbance_wrench", WrenchStamped), ("current", Vector3Stamped),
-                          ("actuator_state", ActuatorState)):
-            cls.topics[name] = []
-            rospy.Subscriber(NS + "/" + name, typ, lambda m, n=name: cls._add(n, m), queue_size=None)
+        cls.rec = u.Recorder([(NS + "/odom", Odometry), (NS + "/actuator_wrench", WrenchStamped),
+                              (NS + "/disturbance_wrench", WrenchStamped), (NS + "/current", Vector3Stamped),
+                              (NS + "/actuator_state", ActuatorState)])
         rospy.Subscriber("/diagnostics", DiagnosticArray, cls._on_diag, queue_size=None)
         cls.cmd_pub = rospy.Publisher(NS + "/cmd", ActuatorCommand, queue_size=10)
         cls.commanding = threading.Event()
@@ -64,11 +60,6 @@ class Faults(unittest.TestCase):
             u.stop_process(p)
 
     @classmethod
-    def _add(cls, name, m):
-        with cls.lock:
-            cls.topics[name].append((time.time(), m))
-
-    @classmethod
     def _on_diag(cls, arr):
         values, _, _ = u.diag_values(arr, DYN + ":")
         if values is not None:
@@ -76,13 +67,11 @@ class Faults(unittest.TestCase):
 
     @classmethod
     def last(cls, name):
-        with cls.lock:
-            return cls.topics[name][-1][1] if cls.topics[name] else None
+        return cls.rec.last(NS + "/" + name)
 
     @classmethod
     def since(cls, name, wall):
-        with cls.lock:
-            return [(w, m) for w, m in cls.topics[name] if w >= wall]
+        return cls.rec.since(NS + "/" + name, wall)
 
     @classmethod
     def _command_stream(cls):
@@ -98,10 +87,8 @@ class Faults(unittest.TestCase):
             except rospy.ROSInterruptException:
                 return
 
-    def assert_finite_odometry(self):
-        for _, m in self.since("odom", 0.0):
-            bad = u.non_finite(m)
-            self.assertIsNone(bad, "non-finite odometry at %.3f s: %s" % (m.header.stamp.to_sec(), bad))
+    def assert_finite(self):
+        self.assertEqual(self.rec.bad, {}, "non-finite numbers (topic: first one)")
 
     def outage(self, kill, node_type, inputs):
         """Kills a node with `kill`, starts it again after OUTAGE s, waits until every input in
@@ -147,21 +134,14 @@ class Faults(unittest.TestCase):
         self.assertGreater(advanced, 20 * crawl)
         self.assertLess(s_back - s_kill, wall + 0.5, "no faster than real time either")
 
-    def check_lockstep(self, w_from, inputs, seconds=1.0):
-        """Over `seconds` of sim time after wall time w_from: the odometry stamps are every step,
-        and each input answers exactly those stamps."""
+    def check_lockstep(self, inputs, seconds=1.0):
+        """Over the next `seconds` of sim time every odometry stamp is answered by each input."""
         t0 = self.last("odom").header.stamp.to_sec()
         u.wait_for(lambda: self.last("odom").header.stamp.to_sec() > t0 + seconds + 0.2, 30, "the run to go on")
-        odom = [m.header.stamp.to_nsec() for _, m in self.since("odom", w_from)]  # no earlier stamp: see t0
-        window = [s for s in odom if t0 * 1e9 < s <= (t0 + seconds) * 1e9]
-        self.assertGreater(len(window), 0.9 * seconds / STEP)
-        steps = {b - a for a, b in zip(window, window[1:])}
-        self.assertEqual(steps, {int(STEP * 1e9)}, "odometry every step, no gap and no repeat")
-        for k in inputs:
-            got = [m.header.stamp.to_nsec() for _, m in self.since(k, 0.0)]  # by stamp (arrival order differs)
-            got = [s for s in got if window[0] <= s <= window[-1]]
-            self.assertEqual(got, window, "%s answers every odometry stamp, in order" % k)
-        return len(window)
+        n, problems = u.lockstep_problems(self.rec, NS + "/odom", [NS + "/" + k for k in inputs], t0, t0 + seconds,
+                                          STEP)
+        self.assertEqual(problems, [])
+        return n
 
     def test_1_actuator_node_crash_and_respawn(self):
         self.commanding.clear()  # no command from here: the new node must start in its failsafe
@@ -181,13 +161,13 @@ class Faults(unittest.TestCase):
         u.wait_for(lambda: any(not m.failsafe for _, m in self.since("actuator_state", w_cmd)), 20,
                    "the failsafe to clear on a command")
         u.wait_for(lambda: abs(self.last("actuator_state").rudder_angle - 0.1) < 1e-3, 20, "the rudder at 0.1 rad")
-        n = self.check_lockstep(w_back, ["actuator_wrench", "disturbance_wrench", "current"])
+        n = self.check_lockstep(["actuator_wrench", "disturbance_wrench", "current"])
         print("[ measured ] new actuator_node: %d states in failsafe before the first command; then %d odometry "
               "stamps in a row each answered by actuator_wrench, disturbance_wrench and current"
               % (len(fresh), n))
         self.assertEqual((int(self.diag["actuator_wrench outages"]), int(self.diag["actuator_wrench returns"])),
                          (1, 1))
-        self.assert_finite_odometry()
+        self.assert_finite()
 
     def test_2_environment_node_shutdown_and_respawn(self):
         inputs = ["disturbance_wrench", "current"]
@@ -198,13 +178,13 @@ class Faults(unittest.TestCase):
         u.wait_for(lambda: self.diag["actuator_wrench absent"] == "false", 20, "actuator_wrench back")
         self.check_outage("environment_node shut down", w_kill, s_kill, w_back, s_back,
                           inputs + ["actuator_wrench"])
-        n = self.check_lockstep(time.time(), inputs + ["actuator_wrench"])
+        n = self.check_lockstep(inputs + ["actuator_wrench"])
         print("[ measured ] after the environment's return: %d odometry stamps in a row answered by every input; "
               "outages %s" % (n, {k: self.diag[k + " outages"] for k in inputs + ["actuator_wrench"]}))
         for k in inputs:
             self.assertEqual((int(self.diag[k + " outages"]), int(self.diag[k + " returns"])), (1, 1))
         self.assertEqual(int(self.diag["actuator_wrench outages"]), 2)
-        self.assert_finite_odometry()
+        self.assert_finite()
 
 
 if __name__ == "__main__":
