@@ -325,12 +325,12 @@ void DynamicsNode::checkCapsize() {
   if (e == model::CapsizeDetector::Event::kCapsized) {
     last_problem_ = "capsized at t = " + std::to_string(simTime().toSec()) + " s";
     ROS_WARN("%s: capsized at t = %.3f s: roll %.1f deg, pitch %.1f deg (heel beyond %.0f deg; capsize %lu); "
-             "reported again only after the boat is back within %.0f deg of upright",
+             "reported again only after the boat has been back within %.0f deg of upright for %g s",
              name_.c_str(), simTime().toSec(), a(0) * deg, a(1) * deg, capsize_.capsizeAngle() * deg,
-             capsize_.count(), capsize_.uprightAngle() * deg);
+             capsize_.count(), capsize_.uprightAngle() * deg, capsize_.uprightDwell());
   } else {
-    ROS_INFO("%s: upright again at t = %.3f s (heel within %.0f deg): capsize detection re-armed", name_.c_str(),
-             simTime().toSec(), capsize_.uprightAngle() * deg);
+    ROS_INFO("%s: upright again at t = %.3f s (heel within %.0f deg for %g s): capsize detection re-armed",
+             name_.c_str(), simTime().toSec(), capsize_.uprightAngle() * deg, capsize_.uprightDwell());
   }
 }
 

@@ -84,10 +84,10 @@ int main(int argc, char** argv) {
   for (const cm::CapsizeEvent& c : res.capsizes)
     std::fprintf(stderr,
                  "simulate: capsized at t = %.6g s: roll %.1f deg, pitch %.1f deg (heel beyond %.0f deg; "
-                 "reported again only after the boat is back within %.0f deg of upright)\n",
+                 "reported again only after the boat has been back within %.0f deg of upright for %g s)\n",
                  c.time, c.roll * 180.0 / M_PI, c.pitch * 180.0 / M_PI,
                  cm::CapsizeDetector::kDefaultCapsizeAngle * 180.0 / M_PI,
-                 cm::CapsizeDetector::kDefaultUprightAngle * 180.0 / M_PI);
+                 cm::CapsizeDetector::kDefaultUprightAngle * 180.0 / M_PI, cm::CapsizeDetector::kDefaultUprightDwell);
   if (!csv.commit()) {
     std::fprintf(stderr, "simulate: writing %s failed: %s\n", out_path.c_str(), std::strerror(errno));
     return 1;

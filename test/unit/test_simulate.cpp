@@ -266,3 +266,39 @@ TEST(Simulate, ReportsBlowUpAndKeepsFiniteRows) {
   for (const auto& row : csv.rows)
     for (double v : row) EXPECT_TRUE(std::isfinite(v));
 }
+
+TEST(Simulate, ReportsACapsizeOnceWhileTheBoatRollsAbout90Degrees) {
+  // The Otter (G44 = 967 N m/rad, linear restoring) under a constant 1450 N m roll moment: its
+  // equilibrium is 86 deg; it overshoots to 145 deg and rolls about 90 deg for the whole run,
+  // crossing it dozens of times without coming back within 30 deg: one capsize, one line.
+  const std::string path = writeTempFile("capsize.yaml",
+      "vessel: " + std::string(CATAMARAN_SIM_CONFIG_DIR) + "/otter_usv.yaml\nattitude: quaternion\nstep: 0.01\n"
+      "duration: 20.0\noutput_every: 1\nexternal_wrench: [0, 0, 0, 1450, 0, 0]\n");
+  const std::string out = path + ".csv";
+  const RunOutput r = runSimulate(path, out);
+  ASSERT_EQ(r.status, 0) << r.stderr_text;
+  const Csv csv = readCsv(out);
+  EXPECT_EQ(csv.header.size(), 15u) << "no new column";
+  int crossings = 0;
+  double prev = 0.0, max_heel = 0.0, min_after = 180.0;
+  bool over = false;
+  for (const auto& row : csv.rows) {
+    for (double v : row) ASSERT_TRUE(std::isfinite(v));
+    const double heel = std::acos(std::cos(row[4]) * std::cos(row[5])) * 180.0 / M_PI;
+    if ((heel - 90.0) * (prev - 90.0) < 0) ++crossings;
+    over = over || heel > 90.0;
+    if (over) min_after = std::min(min_after, heel);
+    max_heel = std::max(max_heel, heel);
+    prev = heel;
+  }
+  size_t lines = 0;
+  for (size_t at = r.stderr_text.find("capsized at t = "); at != std::string::npos;
+       at = r.stderr_text.find("capsized at t = ", at + 1))
+    ++lines;
+  std::printf("[ measured ] heel crossed 90 deg %d times in the rows (largest %.1f deg, smallest after the "
+              "capsize %.1f deg); stderr:\n%s", crossings, max_heel, min_after, r.stderr_text.c_str());
+  EXPECT_GT(crossings, 10);
+  EXPECT_GT(min_after, 30.0);
+  EXPECT_EQ(lines, 1u);
+  EXPECT_NE(r.stderr_text.find("1 capsize(s); largest heel"), std::string::npos);
+}

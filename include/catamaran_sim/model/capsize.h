@@ -25,13 +25,16 @@ class CapsizeDetector {
   enum class Event { kNone, kCapsized, kUpright };
   static constexpr double kDefaultCapsizeAngle = M_PI / 2;  ///< [rad] 90 deg
   static constexpr double kDefaultUprightAngle = M_PI / 6;  ///< [rad] 30 deg: well upright again
+  static constexpr double kDefaultUprightDwell = 3.0;       ///< [s] upright that long to re-arm
 
-  /// \brief Angles [rad] with 0 < upright_angle < capsize_angle <= pi.
+  /// \brief Angles [rad] with 0 < upright_angle < capsize_angle <= pi; dwell [s] >= 0.
   explicit CapsizeDetector(double capsize_angle = kDefaultCapsizeAngle,
-                           double upright_angle = kDefaultUprightAngle);
+                           double upright_angle = kDefaultUprightAngle,
+                           double upright_dwell = kDefaultUprightDwell);
 
-  /// \brief Feeds the state's cos(heel) at time t [s]; kCapsized once per capsize, kUpright
-  /// once when a capsized boat is back within upright_angle (the detector is re-armed).
+  /// \brief Feeds the state's cos(heel) at time t [s] (non-decreasing); kCapsized once per
+  /// capsize, kUpright once when a capsized boat has been within upright_angle for
+  /// upright_dwell (the detector is re-armed).
   Event update(double t, double cos_heel);
   Event update(double t, const StateVector& x, Attitude attitude) { return update(t, cosHeel(x, attitude)); }
 
@@ -41,15 +44,17 @@ class CapsizeDetector {
   double maxHeel() const;                                ///< [rad], of all states fed
   double capsizeAngle() const { return capsize_angle_; }
   double uprightAngle() const { return upright_angle_; }
+  double uprightDwell() const { return upright_dwell_; }
   /// \brief Back to the initial (armed, nothing seen) state.
   void reset();
 
  private:
-  double capsize_angle_, upright_angle_;
+  double capsize_angle_, upright_angle_, upright_dwell_;
   double cos_capsize_, cos_upright_;
   bool capsized_ = false;
   unsigned long count_ = 0;
   double last_time_ = NAN;
+  double upright_since_ = NAN;  ///< capsized: when the heel last came within upright_angle
   double min_cos_ = 1.0;
 };
 
