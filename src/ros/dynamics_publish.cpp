@@ -78,6 +78,12 @@ void DynamicsNode::publishState() {
   if (!forces_due && !accel_due) return;
   model::HullForces f;
   const model::StateVector dx = model_->derivative(x_, currentInputs(), attitude_, &f);
+  if (!dx.allFinite() || !f.total.allFinite()) {
+    // A finite state whose forces overflow (the last one before a blow-up): no accel or
+    // forces for it, so that nothing non-finite is ever published.
+    last_problem_ = "non-finite acceleration at t = " + std::to_string(stamp.toSec()) + " s: accel and forces not published";
+    return;
+  }
   if (accel_due) {
     // Acceleration of the CO relative to the world, in body axes: nu1_dot + w x nu1 [m/s^2];
     // angular acceleration w_dot [rad/s^2]. FRD -> FLU.
