@@ -227,10 +227,13 @@ bool DynamicsNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::R
 }
 
 uint32_t DynamicsNode::numPublishers(HeldInput& in) {
-  if (in.topic.empty()) in.topic = nh_.resolveName(in.name);
-  for (const ros::Subscriber& s : subs_)
-    if (s.getTopic() == in.topic) return s.getNumPublishers();
-  return 0;
+  if (in.subscriber < 0) {  // found once, by its resolved topic
+    const std::string topic = nh_.resolveName(in.name);
+    for (size_t i = 0; i < subs_.size(); ++i)
+      if (subs_[i].getTopic() == topic) in.subscriber = static_cast<int>(i);
+    if (in.subscriber < 0) return 0;
+  }
+  return subs_[in.subscriber].getNumPublishers();
 }
 
 void DynamicsNode::waitForLockstepInputs() {

@@ -48,7 +48,7 @@ struct HeldInput {
   unsigned long returns = 0;                ///< times it answered again after an outage
   unsigned long not_waited = 0;             ///< odometry messages not waited for (absent)
   bool outage_warned = false;               ///< the current outage was logged (throttle)
-  std::string topic;                        ///< resolved topic name (set at the first wait)
+  int subscriber = -1;                      ///< its index in subs_ (found at the first wait)
 };
 
 class DynamicsNode {

@@ -105,12 +105,17 @@ def node_alive(name):
 def start_node(node_type, name, namespace, log_path):
     """Starts a node of this package (its private parameters are still on the server, so it
     comes back as it was launched); returns the Popen. The caller stops it."""
+    import ctypes
     import os
+    import signal
     import subprocess
     env = dict(os.environ, ROS_NAMESPACE=namespace)
     log = open(log_path, "w")
+
+    def die_with_parent():  # the node must not outlive a test that is killed
+        ctypes.CDLL("libc.so.6").prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
     return subprocess.Popen(["rosrun", "catamaran_sim", node_type, "__name:=" + name], env=env,
-                            stdout=log, stderr=subprocess.STDOUT)
+                            stdout=log, stderr=subprocess.STDOUT, preexec_fn=die_with_parent)
 
 
 def stop_process(proc):

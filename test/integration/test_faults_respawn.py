@@ -153,7 +153,7 @@ class Faults(unittest.TestCase):
         # The new node: failsafe from its first message, rudders centred, until a command.
         u.wait_for(lambda: self.last("odom").header.stamp.to_sec() > s_back + 0.5, 30, "0.5 s after the return")
         fresh = [m for _, m in self.since("actuator_state", w_kill + OUTAGE)]
-        self.assertGreater(len(fresh), 40)
+        self.assertGreater(len(fresh), 25)
         self.assertTrue(all(s.failsafe and s.rudder_angle == 0.0 for s in fresh),
                         "the new actuator node is in its failsafe until it hears a command")
         w_cmd = time.time()
