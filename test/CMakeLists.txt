@@ -21,6 +21,7 @@ core_gtest(test_hull_resistance unit/test_hull_resistance.cpp)
 core_gtest(test_environment_fields unit/test_environment_fields.cpp unit/test_support.cpp)
 core_gtest(test_environment_sim unit/test_environment_sim.cpp unit/test_support.cpp)
 core_gtest(test_sensor_noise unit/test_sensor_noise.cpp)
+core_gtest(test_capsize unit/test_capsize.cpp)
 add_dependencies(test_simulate simulate)
 
 # The core must stay free of ROS: the include check passes on the tree and fails on a core
@@ -46,7 +47,7 @@ find_package(rostest REQUIRED)
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(${PROJECT_SOURCE_DIR}/launch)
 foreach(t topics frames reset_pause bad_input bad_params two_boats actuator_failsafe
-    environment environment_params sensors)
+    environment environment_params sensors faults_respawn faults_autopilot capsize)
   add_rostest(integration/${t}.test DEPENDENCIES dynamics_node actuator_node environment_node sensor_node simulate)
 endforeach()
 # Several whole lockstep runs compared with each other and with `simulate`.
