@@ -10,6 +10,7 @@
 //   ~single_thread (bool, default true): every nodelet's callbacks run on the dynamics node's
 //     stepping thread, between its steps (no thread switch in a lockstep exchange)
 #include <nodelet/loader.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <atomic>
@@ -60,8 +61,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  // The nodelets' callbacks run on the loader's worker threads (or the dynamics thread).
-  while (!g_stop && ros::ok()) ros::WallDuration(0.02).sleep();
+  // The nodelets' callbacks run on the loader's worker threads (or the dynamics thread); this
+  // thread serves the global queue: the loader's load_nodelet and unload_nodelet services.
+  while (!g_stop && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.02));
   loader.clear();
   ros::shutdown();
   return 0;
