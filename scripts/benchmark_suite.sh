@@ -38,7 +38,7 @@ run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s]
   local launch=$!
   # Resident memory near the end of the run (the processes exit with it).
   while kill -0 $launch 2>/dev/null; do
-    grep -q "done:" "$log" 2>/dev/null && break
+    grep -q "dynamics_node: done:" "$log" 2>/dev/null && break
     now="$(rss_of_nodes)"; [ -n "$now" ] && rss="$now"
     sleep 0.5
   done
