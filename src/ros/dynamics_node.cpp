@@ -137,12 +137,12 @@ void DynamicsNode::setupRos() {
   if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", kStateQueue);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  subs_.push_back(nh_.subscribe<geometry_msgs::WrenchStamped>(
-      "actuator_wrench", 100, [this](const auto& m) { onWrench(actuator_, m); }, ros::VoidConstPtr(), hints));
-  subs_.push_back(nh_.subscribe<geometry_msgs::WrenchStamped>(
-      "disturbance_wrench", 100, [this](const auto& m) { onWrench(disturbance_, m); }, ros::VoidConstPtr(), hints));
-  subs_.push_back(nh_.subscribe<geometry_msgs::Vector3Stamped>(
-      "current", 100, [this](const auto& m) { onCurrent(m); }, ros::VoidConstPtr(), hints));
+  actuator_.subscriber = nh_.subscribe<geometry_msgs::WrenchStamped>(
+      "actuator_wrench", 100, [this](const auto& m) { onWrench(actuator_, m); }, ros::VoidConstPtr(), hints);
+  disturbance_.subscriber = nh_.subscribe<geometry_msgs::WrenchStamped>(
+      "disturbance_wrench", 100, [this](const auto& m) { onWrench(disturbance_, m); }, ros::VoidConstPtr(), hints);
+  current_.subscriber = nh_.subscribe<geometry_msgs::Vector3Stamped>(
+      "current", 100, [this](const auto& m) { onCurrent(m); }, ros::VoidConstPtr(), hints);
   if (!publish_clock_)
     subs_.push_back(nh_.subscribe<rosgraph_msgs::Clock>("/clock", 100, [this](const auto& m) { onClock(m); }));
   reset_srv_ = pnh_.advertiseService("reset", &DynamicsNode::onReset, this);
@@ -251,16 +251,6 @@ bool DynamicsNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::R
   return true;
 }
 
-uint32_t DynamicsNode::numPublishers(HeldInput& in) {
-  if (in.subscriber < 0) {  // found once, by its resolved topic
-    const std::string topic = nh_.resolveName(in.name);
-    for (size_t i = 0; i < subs_.size(); ++i)
-      if (subs_[i].getTopic() == topic) in.subscriber = static_cast<int>(i);
-    if (in.subscriber < 0) return 0;
-  }
-  return subs_[in.subscriber].getNumPublishers();
-}
-
 void DynamicsNode::waitForLockstepInputs() {
   const ros::Time t = simTime();
   const auto names = [](const std::vector<HeldInput*>& v) {
@@ -306,7 +296,7 @@ void DynamicsNode::waitForLockstepInputs() {
     for (HeldInput* in : inputs_) {
       // A peer that had answered and whose publisher has gone (shut down, or the master told
       // us it left) is absent at once: no wait for it.
-      if (!arrived(in) && in->received && numPublishers(*in) == 0) markAbsent(in, "its publisher is gone");
+      if (!arrived(in) && in->received && in->subscriber.getNumPublishers() == 0) markAbsent(in, "its publisher is gone");
       all = all && arrived(in);
     }
     if (all || !running()) break;

@@ -49,7 +49,7 @@ struct HeldInput {
   unsigned long returns = 0;                ///< times it answered again after an outage
   unsigned long not_waited = 0;             ///< odometry messages not waited for (absent)
   bool outage_warned = false;               ///< the current outage was logged (throttle)
-  int subscriber = -1;                      ///< its index in subs_ (found at the first wait)
+  ros::Subscriber subscriber;               ///< its subscription (publishers connected to it)
 };
 
 class DynamicsNode {
@@ -78,8 +78,6 @@ class DynamicsNode {
   bool onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Reset::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   void waitForLockstepInputs();
-  /// \brief Publishers of an input's topic that the subscriber is connected to.
-  uint32_t numPublishers(HeldInput& in);
   /// \brief Capsize detection (model/capsize.h) after each step: one log line per capsize.
   void checkCapsize();
   void waitUntilDue();
