@@ -184,8 +184,12 @@ if(benchmark_FOUND)
   target_link_libraries(bench_core catamaran_core benchmark::benchmark)
   target_compile_definitions(bench_core PRIVATE
     CATAMARAN_SIM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  add_custom_target(benchmarks DEPENDS bench_core simulate)
+  add_custom_target(benchmarks DEPENDS bench_core simulate odom_period_probe)
 endif()
+# The suite's timing probe (scripts/benchmark_suite.sh): a plain ROS subscriber, no core.
+add_executable(odom_period_probe EXCLUDE_FROM_ALL bench/odom_period_probe.cpp)
+target_include_directories(odom_period_probe PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(odom_period_probe ${catkin_LIBRARIES})
 
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -23,6 +23,7 @@
   <arg name="rviz" default="false" doc="start rviz with config/rviz/catamaran.rviz"/>
   <arg name="record" default="false" doc="record the namespace's topics, tf and /clock to `bag`"/>
   <arg name="bag" default="$(optenv HOME /tmp)/catamaran_sim.bag" doc="bag file written when record:=true"/>
+  <arg name="record_chunk_kb" default="768" doc="bag chunk size [kB], [1, 1048576]: the recorder holds one chunk in memory, and keeps about 600 bytes of index per chunk written until the bag closes (the 24-hour soak uses 32768)"/>
   <arg name="step" default="0.01" doc="integration step [s]"/>
   <arg name="nodelets" default="false" doc="true: the nodes run as nodelets of one process (zero-copy messages)"/>
   <arg name="nodelet_threads" default="1" doc="worker threads for the nodelets' callbacks"/>
@@ -81,6 +82,7 @@
   <node if="$(arg record)" name="record" pkg="catamaran_sim" type="record_run.py" output="screen">
     <param name="bag" value="$(arg bag)"/>
     <param name="namespace" value="/$(arg ns)"/>
+    <param name="chunk_size_kb" value="$(arg record_chunk_kb)"/>
     <param if="$(arg nodelets)" name="nodelet_manager" value="/$(arg ns)/nodelet_suite"/>
   </node>
 </launch>

@@ -60,7 +60,7 @@ def main():
     log_path = a.bag + ".log"
     cmd = ["roslaunch", "-p", str(port), "catamaran_sim", "simulation.launch", "lockstep:=true",
            "real_time_factor:=0", "duration:=%g" % duration, "autopilot:=true", "record:=true",
-           "bag:=" + a.bag, "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
+           "bag:=" + a.bag, "record_chunk_kb:=32768", "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
            "environment_file:=" + os.path.join(root, "config", "environment", "breeze.yaml")]
     print("soak: " + " ".join(cmd), flush=True)
     wall0 = time.monotonic()

@@ -139,9 +139,7 @@ StateVector VesselModel::derivative(const StateVector& x, const Inputs& in, Atti
     } else {
       const Vec4 q = x.segment<4>(kAtt);
       R = rotationFromQuaternion(q);
-      const Vec3 e = eulerFromRotation(R);
-      phi = e(0);
-      theta = e(1);
+      phi = theta = 0.0;  // the restoring is taken from R (Hydrostatics::restoringAtAttitude)
       const double h = std::hypot(R(0, 0), R(1, 0));  // cos(theta) >= 0
       psi_c = h > 0.0 ? R(0, 0) / h : 1.0;
       psi_s = h > 0.0 ? R(1, 0) / h : 0.0;
@@ -159,7 +157,12 @@ StateVector VesselModel::derivative(const StateVector& x, const Inputs& in, Atti
   nu_r(1) -= v_c;
 
   const Vec2 n_sat = propellers_.saturate(x.segment<2>(kProp));
-  const Vec6 tau = wrench(x, in, R, z, phi, theta, nu, nu_r, n_sat, dx, forces);
+  // Euler: Fossen's linear -G eta. Quaternion: the same stiffnesses at any attitude, which
+  // keep a capsized boat finite (issue 7); the two agree to first order in the angles.
+  const Vec6 restoring = attitude == Attitude::kQuaternion && !planar
+                             ? hydrostatics_.restoringAtAttitude(z, R)
+                             : hydrostatics_.restoring(z, phi, theta);
+  const Vec6 tau = wrench(x, in, R, restoring, nu, nu_r, n_sat, dx, forces);
 
   if (planar) {
     // M3 nu_r3_dot = tau3 (the X, Y, N rows; eq 3.47), then + nu_c_dot as in 6-DOF.
@@ -217,8 +220,8 @@ void VesselModel::simplifiedHullTerms(const Vec6& nu_r, Vec6* damping_out, Vec6*
   if (resistance_) damping(0) = resistance_->force(nu_r(0));
 }
 
-Vec6 VesselModel::wrench(const StateVector& x, const Inputs& in, const Mat3& R, double z,
-                         double phi, double theta, const Vec6& nu, const Vec6& nu_r,
+Vec6 VesselModel::wrench(const StateVector& x, const Inputs& in, const Mat3& R,
+                         const Vec6& restoring, const Vec6& nu, const Vec6& nu_r,
                          const Vec2& n_sat, StateVector& dx, HullForces* forces) const {
   // Foils: the water (current) and air (wind) velocities in body axes [m/s].
   const Vec3 water_body = R.transpose() * Vec3(in.current_ned(0), in.current_ned(1), 0.0);
@@ -259,7 +262,6 @@ Vec6 VesselModel::wrench(const StateVector& x, const Inputs& in, const Mat3& R, 
   } else {
     simplifiedHullTerms(nu_r, &damping, &crossflow, &coriolis);
   }
-  const Vec6 restoring = hydrostatics_.restoring(z, phi, theta);
   Vec6 ballast = Vec6::Zero();
   const BallastParams& b = p_.ballast;
   if (b.model == BallastModel::kPayloadWeight) {

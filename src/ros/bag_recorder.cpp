@@ -31,6 +31,17 @@ bool BagRecorder::init() {
     ROS_FATAL("%s: ~queue_size = %d: must be >= 1", name_.c_str(), queue_size);
     return false;
   }
+  // rosbag holds the open chunk in memory, and keeps about 600 bytes of index for every chunk
+  // written until the bag is closed (measured: 2.4 MB for 4100 chunks of 768 kB). Its default
+  // chunk, 768 kB, suits runs of minutes; for a day-long run 32 MB chunks keep the index
+  // growth under 1 MB (the soak: 19 GB of bag, 600 chunks) at the price of 32 MB held.
+  int chunk_kb = 768;
+  pnh_.param("chunk_size_kb", chunk_kb, chunk_kb);
+  if (chunk_kb < 1 || chunk_kb > 1048576) {
+    ROS_FATAL("%s: ~chunk_size_kb = %d: must be in [1, 1048576] (kB)", name_.c_str(), chunk_kb);
+    return false;
+  }
+  bag_.setChunkThreshold(static_cast<uint32_t>(chunk_kb) * 1024u);
   try {
     bag_.open(path_, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {

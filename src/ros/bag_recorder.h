@@ -7,6 +7,8 @@
 /// of ~queue_size messages per topic (default 1e6) from the moment it starts, and writes each
 /// message stamped with the sim time it arrived at (at least 1 ns: a bag cannot hold time 0).
 /// As a nodelet of the suite it runs on the stepping thread, so that it keeps pace with any run.
+/// ~chunk_size_kb (768 kB, rosbag's default; [1, 1048576]) trades the chunk held in memory
+/// against the index kept per chunk until the bag closes.
 #pragma once
 
 #include <ros/ros.h>

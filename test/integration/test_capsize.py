@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""rostest (capsize.test): the sailing catamaran, running before the wind with its wing at
-1.2 rad, is hit by a 40 m/s gust (environment_node's dynamic_reconfigure wind_speed, from 5 m/s).
-It capsizes (pitchpoles): the dynamics node reports it with one WARN line and in its
-diagnostics, once, though the heel swings about 90 deg afterwards; no topic of the namespace
-ever carries a non-finite number; the dynamics node's log is not flooded. The hull model's
-linear restoring is not meant for a boat standing on its bow: if the state then leaves the
-doubles, the node stops integrating and says so once (ERROR), publishing nothing non-finite."""
+"""rostest (capsize.test): the sailing catamaran, on a beam reach with its wing at 1.2 rad, is
+hit by a 40 m/s gust (environment_node's dynamic_reconfigure wind_speed, from 5 m/s). It
+capsizes: the dynamics node reports it with one WARN line and in its diagnostics, once, though
+the boat goes on rolling about 90 deg and over; the state stays finite (the quaternion
+attitude's restoring at any attitude, Hydrostatics::restoringAtAttitude: the node never stops
+integrating, no ERROR); no topic of the namespace ever carries a non-finite number; the
+dynamics node's log is not flooded."""
 import math
 import os
 import sys
@@ -80,7 +80,7 @@ class Capsize(unittest.TestCase):
         t_gust = self.now()
         u.wait_for(lambda: self.diag.get("capsizes", "0") != "0", 60, "the capsize")
         t_cap = float(self.diag["last capsize at [s]"])
-        # Watch on: the node goes on (or stops at a blow-up, which it reports).
+        # Watch on: the node goes on stepping (a blow-up would stop it with an ERROR).
         u.wait_for(lambda: self.now() > t_cap + AFTER or self.level == DiagnosticStatus.ERROR, 60,
                    "%.0f s after the capsize" % AFTER)
         time.sleep(2.0)  # the last lines and diagnostics
@@ -103,9 +103,11 @@ class Capsize(unittest.TestCase):
         self.assertEqual(self.diag["capsizes"], "1")
         self.assertEqual(self.rec.bad, {}, "non-finite numbers (topic: first one)")
         self.assertTrue(all(math.isfinite(h) for h in heels))
-        # The capsize, at most one blow-up report and the lines of an end or re-arming: no flood.
-        self.assertLessEqual(len(errors), 1)
-        self.assertEqual(len(errors) == 1, stopped, "a blow-up is reported once, and only if it happened")
+        # The state stays finite: the node went on integrating to the end of the watch.
+        self.assertFalse(stopped, "the state became non-finite")
+        self.assertEqual(errors, [])
+        self.assertGreater(self.now(), t_cap + AFTER)
+        # The capsize and the lines of an end or re-arming: no flood.
         self.assertLessEqual(len(dyn), 4)
 
 

@@ -86,6 +86,61 @@ TEST(HullModel, DerivedConstantsMatchTheNotes) {
   EXPECT_NEAR(m->propellers().minSpeed(), -101.7367, 1e-4);
 }
 
+TEST(HullModel, RestoringAtAttitudeIsTheLinearOneAtSmallAnglesAndBoundedBeyond) {
+  // Hydrostatics::restoringAtAttitude (the quaternion option) against Fossen's -G eta.
+  const auto m = test_support::otterModel();
+  const cm::Hydrostatics& hs = m->hydrostatics();
+  auto atAttitude = [&](double z, double phi, double theta) {
+    return hs.restoringAtAttitude(z, cm::rotationZyx(cm::EulerTrig(phi, theta, 0.4)));
+  };
+  // 1. Small angles: the difference is of third order (it falls 1000-fold when z and the
+  //    angles fall 10-fold) and a small part of the wrench.
+  double diff[2];
+  for (int k = 0; k < 2; ++k) {
+    const double e = k == 0 ? 1e-3 : 1e-4;  // [m, rad]
+    const Vec6 lin = hs.restoring(0.7 * e, e, -0.5 * e);
+    const Vec6 att = atAttitude(0.7 * e, e, -0.5 * e);
+    diff[k] = (att - lin).norm();
+    EXPECT_LT(diff[k], 1e-4 * lin.norm()) << e;
+  }
+  std::printf("[ measured ] restoring at attitude - linear: %.3g (angles 1e-3), %.3g (1e-4)\n", diff[0], diff[1]);
+  EXPECT_GT(diff[0] / diff[1], 500.0);
+  EXPECT_LT(diff[0] / diff[1], 2000.0);
+  // 2. The righting moment is the metacentric one, G44 sin(heel), until the windward pontoon
+  //    lifts; then the one-pontoon moment W (y_pont cos - BG sin), which falls to zero; none
+  //    beyond (lying on its side or inverted).
+  const double G44 = hs.stiffnessAtCf()(3);
+  double lift_heel = 0.0;
+  const double limit = hs.rollMomentLimit(&lift_heel);
+  std::printf("[ measured ] Otter: largest righting moment %.1f N m at %.1f deg of heel (G44 %.1f N m/rad, W %.1f N)\n",
+              limit, lift_heel * 180 / M_PI, G44, hs.weight());
+  double largest = 0.0, last_righting = 0.0;
+  for (double phi = -M_PI; phi <= M_PI; phi += 0.001) {
+    const double K = atAttitude(0.0, phi, 0.0)(3);
+    largest = std::max(largest, std::abs(K));
+    EXPECT_LE(K * phi, 0.0) << "righting, never heeling, at " << phi;
+    if (std::abs(phi) < lift_heel) EXPECT_NEAR(K, -G44 * std::sin(phi), 1e-9) << phi;
+    if (K != 0.0) last_righting = std::max(last_righting, std::abs(phi));
+  }
+  std::printf("[ measured ] no righting moment beyond %.1f deg of heel\n", last_righting * 180 / M_PI);
+  EXPECT_NEAR(largest, limit, 1e-3 * limit);
+  EXPECT_GT(last_righting, lift_heel);
+  EXPECT_LT(last_righting, M_PI / 2);
+  EXPECT_EQ(atAttitude(0.0, M_PI - 1e-6, 0.0)(3), 0.0) << "inverted";
+  EXPECT_LT((atAttitude(0.05, M_PI - 1e-9, 0.2) - atAttitude(0.05, -M_PI + 1e-9, 0.2)).norm(), 1e-4);
+  EXPECT_GT((hs.restoring(0.05, M_PI - 1e-9, 0.2) - hs.restoring(0.05, -M_PI + 1e-9, 0.2)).norm(), 6000.0)
+      << "the linear one jumps by 2 pi G44 there";
+  // 3. Inverted and 0.1 m deep: the heave force is NED up (it lifts the boat); the linear one,
+  //    fixed in body axes, pushes it down. On its side it is the whole vertical force too.
+  const cm::Mat3 R = cm::rotationZyx(cm::EulerTrig(M_PI, 0.0, 0.0));
+  const double up_att = (R * atAttitude(0.1, M_PI, 0.0).head<3>())(2);
+  const double up_lin = (R * hs.restoring(0.1, M_PI, 0.0).head<3>())(2);
+  EXPECT_NEAR(up_att, -hs.stiffnessAtCf()(2) * 0.1, 1e-9);
+  EXPECT_GT(up_lin, 0.0);
+  const cm::Mat3 R_side = cm::rotationZyx(cm::EulerTrig(M_PI / 2, 0.0, 0.4));
+  EXPECT_NEAR((R_side * atAttitude(0.1, M_PI / 2, 0.0).head<3>())(2), -hs.stiffnessAtCf()(2) * 0.1, 1e-9);
+}
+
 TEST(HullModel, MassMatrixIsSymmetricPositiveDefinite) {
   const auto m = test_support::otterModel();
   const Mat6& M = m->massMatrix();

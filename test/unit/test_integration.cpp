@@ -50,7 +50,11 @@ TEST(Integration, QuaternionAttitudeAgreesWithEulerOnTheReferenceTurn) {
   const auto quat = test_support::runScenario(s);
   const double e = maxAbsDiff(euler, quat, 1, 14);
   std::printf("[ measured ] quaternion vs Euler, all columns over 60 s: max abs %.3g\n", e);
-  EXPECT_LT(e, 1e-6);
+  // Not to rounding: the quaternion's restoring is the one at any attitude, which differs from
+  // Fossen's linear one by terms of third order (G55 theta^3 / 6 and rho g A_w z theta^2 / 2
+  // at the turn's 0.03 rad of pitch and 4.6 cm of heave: 0.01 N m, 0.15 N); they move the 60 s
+  // turn by about a millimetre. An error in the kinematics would show at first order (metres).
+  EXPECT_LT(e, 5e-3);
   EXPECT_GT(quat.back()[6], 12.9);  // psi is unwrapped: 12.99 rad after 60 s
 }
 
@@ -97,8 +101,8 @@ double capsize(int axis, double moment, double seconds, int* blowups) {
 }  // namespace
 
 TEST(Integration, QuaternionSurvivesARollMomentThatTurnsTheBoatOverThrough360Degrees) {
-  // 4000 N m exceeds the largest linear restoring moment G44 pi = 3039 N m: the boat rolls
-  // over and over.
+  // 4000 N m exceeds the largest righting moment G44 = 967 N m (at 90 deg of heel): the boat
+  // rolls over and over.
   int blowups = 0;
   const double turned = capsize(3, 4000.0, 10.0, &blowups);
   EXPECT_EQ(blowups, 0);
@@ -108,7 +112,7 @@ TEST(Integration, QuaternionSurvivesARollMomentThatTurnsTheBoatOverThrough360Deg
 
 TEST(Integration, QuaternionSurvivesPitchingThroughNinetyDegrees) {
   // The Euler-angle kinematics are singular at theta = +-90 deg (1/cos theta); the quaternion
-  // is not. 6000 N m exceeds G55' (pi/2) = 4309 N m.
+  // is not. 6000 N m exceeds the largest pitch restoring moment, G55' = 2743 N m.
   int blowups = 0;
   const double turned = capsize(4, 6000.0, 6.0, &blowups);
   EXPECT_EQ(blowups, 0);

@@ -332,9 +332,10 @@ TEST(Simulate, EveryScenarioKeyIsCheckedForTypeAndRange) {
 }
 
 TEST(Simulate, ReportsACapsizeOnceWhileTheBoatRollsAbout90Degrees) {
-  // The Otter (G44 = 967 N m/rad, linear restoring) under a constant 1450 N m roll moment: its
-  // equilibrium is 86 deg; it overshoots to 145 deg and rolls about 90 deg for the whole run,
-  // crossing it dozens of times without coming back within 30 deg: one capsize, one line.
+  // The Otter under a constant 1450 N m roll moment, with the quaternion's restoring at any
+  // attitude: its largest righting moment, G44 = 967 N m at 90 deg of heel, is smaller, so the
+  // boat rolls over and over, crossing 90 deg dozens of times. It passes upright on every turn
+  // but never stays within 30 deg for the 3 s of the dwell: one capsize, one line.
   const std::string path = writeTempFile("capsize.yaml",
       "vessel: " + std::string(CATAMARAN_SIM_CONFIG_DIR) + "/otter_usv.yaml\nattitude: quaternion\nstep: 0.01\n"
       "duration: 20.0\noutput_every: 1\nexternal_wrench: [0, 0, 0, 1450, 0, 0]\n");
@@ -362,7 +363,7 @@ TEST(Simulate, ReportsACapsizeOnceWhileTheBoatRollsAbout90Degrees) {
   std::printf("[ measured ] heel crossed 90 deg %d times in the rows (largest %.1f deg, smallest after the "
               "capsize %.1f deg); stderr:\n%s", crossings, max_heel, min_after, r.stderr_text.c_str());
   EXPECT_GT(crossings, 10);
-  EXPECT_GT(min_after, 30.0);
+  EXPECT_LT(min_after, 30.0) << "it passes upright";
   EXPECT_EQ(lines, 1u);
   EXPECT_NE(r.stderr_text.find("1 capsize(s); largest heel"), std::string::npos);
 }

@@ -87,10 +87,11 @@ class VesselModel {
   __attribute__((noinline)) void simplifiedHullTerms(const Vec6& nu_r, Vec6* damping,
                                                      Vec6* crossflow, Vec6* coriolis) const;
   /// \brief tau of every source at the state (foils, actuators, hull, restoring, external),
-  /// body FRD about the CO; writes the servo and trim rates into dx (one caller: derivative).
-  Vec6 wrench(const StateVector& x, const Inputs& in, const Mat3& R, double z, double phi,
-              double theta, const Vec6& nu, const Vec6& nu_r, const Vec2& n_sat,
-              StateVector& dx, HullForces* forces) const;
+  /// body FRD about the CO, `restoring` given; writes the servo and trim rates into dx (one
+  /// caller: derivative).
+  Vec6 wrench(const StateVector& x, const Inputs& in, const Mat3& R, const Vec6& restoring,
+              const Vec6& nu, const Vec6& nu_r, const Vec2& n_sat, StateVector& dx,
+              HullForces* forces) const;
   VesselParams p_;
   RigidBody rigid_body_;
   Hydrostatics hydrostatics_;
