@@ -2,8 +2,9 @@
 // time between consecutive odometry messages against the period of their stamps. Prints the
 // count, median, 99th percentile and largest absolute deviation [ms]. A compiled subscriber on
 // its own callback thread, so that what is measured is the publisher's timing and the
-// transport, not a Python interpreter's (scripts/odom_period_probe.py is the Python one).
-//   usage: odom_period_probe [--topic T] [--seconds S] [--skip S]   (a master must be running)
+// transport, not a Python interpreter's (it replaces the Python probe of 2026-12-17).
+//   usage: odom_period_probe [--topic T] [--seconds S] [--skip S] [--dump CSV]   (a master must
+//   be running); --dump writes each message's wall arrival and stamp [s].
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
@@ -27,12 +28,13 @@ double monotonicSeconds() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string topic = "/catamaran/odom";
+  std::string topic = "/catamaran/odom", dump;
   double seconds = 60.0, skip = 5.0;  // wall [s]
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--topic")) topic = argv[i + 1];
     else if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--skip")) skip = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--dump")) dump = argv[i + 1];
     else {
       std::fprintf(stderr, "odom_period_probe: unknown option %s\n", argv[i]);
       return 2;
@@ -74,6 +76,13 @@ int main(int argc, char** argv) {
   if (got.size() < 10) {
     std::fprintf(stderr, "odom_period_probe: only %zu messages on %s\n", got.size(), topic.c_str());
     return 1;
+  }
+  if (!dump.empty()) {
+    if (FILE* f = std::fopen(dump.c_str(), "w")) {
+      std::fprintf(f, "wall,stamp\n");
+      for (const auto& a : got) std::fprintf(f, "%.6f,%.6f\n", a.first, a.second);
+      std::fclose(f);
+    }
   }
   std::vector<double> dev;  // [ms]
   for (size_t i = 1; i < got.size(); ++i)

@@ -45,7 +45,9 @@
   <arg name="end_linger" default="0.0" doc="wall seconds the dynamics node stays after `duration` [s]"/>
   <arg name="nodelets" default="false" doc="true: the nodes run as nodelets in one process (nodelet_suite), zero-copy"/>
   <arg name="nodelet_threads" default="1" doc="worker threads of the nodelet suite's callbacks"/>
+  <arg name="nodelet_single_thread" default="true" doc="every nodelet's callbacks on the stepping thread (false: on the worker threads)"/>
   <arg name="exchange_period" default="0.0" doc="lockstep: state out and wrenches back every this [s]; 0 = every step"/>
+  <arg name="cpu_wake_latency_us" default="-1" doc="dynamics_node's PM QoS request on CPU wake-up latency [us]; -1 = none"/>
   <!-- With a longer exchange the state (odometry) comes at 1 / exchange_period: the sensors
        sample it at that rate at most. -->
   <arg name="exchanging" value="$(eval arg('lockstep') and float(arg('exchange_period')) > 0.0)"/>
@@ -67,6 +69,7 @@
       <param name="start_paused" value="$(arg start_paused)"/>
       <param name="end_linger" value="$(arg end_linger)"/>
       <param if="$(arg exchanging)" name="exchange_period" value="$(arg exchange_period)"/>
+      <param name="cpu_wake_latency_us" type="int" value="$(arg cpu_wake_latency_us)"/>
     </group>
 
     <param name="robot_description"
@@ -131,6 +134,7 @@
       <param name="sensors" value="$(arg sensors)"/>
       <param name="autopilot" value="$(arg autopilot)"/>
       <param name="num_worker_threads" value="$(arg nodelet_threads)"/>
+      <param name="single_thread" value="$(arg nodelet_single_thread)"/>
     </node>
     <!-- Without the actuator node, zero joint states keep the rudder and sail links in tf. -->
     <node unless="$(arg actuators)" name="joint_state_publisher" pkg="joint_state_publisher"

@@ -27,8 +27,11 @@
   <arg name="step" default="0.01" doc="integration step [s]"/>
   <arg name="nodelets" default="false" doc="true: the nodes run as nodelets of one process (zero-copy messages)"/>
   <arg name="nodelet_threads" default="1" doc="worker threads for the nodelets' callbacks"/>
+  <arg name="nodelet_single_thread" default="true" doc="nodelets:=true: every nodelet's callbacks on the dynamics node's stepping thread (false: on nodelet_threads worker threads)"/>
   <arg name="exchange_period" default="0.0"
        doc="lockstep: the nodes exchange state and wrenches every this [s], holding the wrenches in between; 0 = every step"/>
+  <arg name="cpu_wake_latency_us" default="-1"
+       doc="dynamics_node holds this CPU wake-up latency [us] (PM QoS, /dev/cpu_dma_latency, needs root) while it runs; -1 = leave the machine alone. 0 makes lockstep runs with exchange_period about 3 times faster here (BENCHMARKS.md)"/>
   <arg name="x" default="0.0" doc="initial east position in world [m]"/>
   <arg name="y" default="0.0" doc="initial north position in world [m]"/>
   <arg name="yaw" default="1.5707963267948966" doc="initial ROS yaw [rad]; pi/2 = heading north"/>
@@ -59,8 +62,10 @@
     <arg name="owns_clock" value="true"/>
     <arg name="step" value="$(arg step)"/>
     <arg name="exchange_period" value="$(arg exchange_period)"/>
+    <arg name="cpu_wake_latency_us" value="$(arg cpu_wake_latency_us)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="nodelet_threads" value="$(arg nodelet_threads)"/>
+    <arg name="nodelet_single_thread" value="$(arg nodelet_single_thread)"/>
     <arg name="x" value="$(arg x)"/>
     <arg name="y" value="$(arg y)"/>
     <arg name="yaw" value="$(arg yaw)"/>

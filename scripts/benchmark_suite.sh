@@ -4,8 +4,10 @@
 #     environment in a steady breeze, sensors, the example autopilot sailing the triangle), as
 #     processes and as nodelets, exchanging every step and every 0.05 s; resident memory of each
 #     process at the end of the run;
-#  2. in real time at 100 Hz (no lockstep), the odometry period seen by a subscriber
-#     (scripts/odom_period_probe.py): its deviation from 10 ms, median, 99th percentile and max.
+#     and, as processes, the same with cpu_wake_latency_us:=0 (the dynamics node holds a PM QoS
+#     request that keeps the CPUs awake: src/ros/cpu_wake_latency.h);
+#  2. in real time at 100 Hz (no lockstep), the odometry period seen by a C++ subscriber
+#     (bench/odom_period_probe.cpp): its deviation from 10 ms, median, 99th percentile and max.
 #   usage: [RUNS=3] [SIM_SECONDS=600] [JITTER_SECONDS=60] scripts/benchmark_suite.sh  (after setup.sh)
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
@@ -28,13 +30,16 @@ rss_of_nodes() {
   done
 }
 
-run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s]
+probe="$here/_build/devel/lib/catamaran_sim/odom_period_probe"
+[ -x "$probe" ] || "$here/scripts/build.sh" --target odom_period_probe >/dev/null
+
+run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s], $3 cpu_wake_latency_us
   local port=$((20000 + RANDOM % 20000)) log rss=""
   export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$(mktemp -d)"
   log="$ROS_HOME/launch.log"
   roslaunch -p "$port" catamaran_sim simulation.launch lockstep:=true real_time_factor:=0 \
     duration:="$sim_seconds" autopilot:=true environment_file:="$breeze" nodelets:="$1" \
-    exchange_period:="$2" >"$log" 2>&1 &
+    exchange_period:="$2" cpu_wake_latency_us:="${3:--1}" >"$log" 2>&1 &
   local launch=$!
   # Resident memory near the end of the run (the processes exit with it).
   while kill -0 $launch 2>/dev/null; do
@@ -54,6 +59,10 @@ for nodelets in false true; do
     for _ in $(seq "$runs"); do run_suite "$nodelets" "$exchange"; done
   done
 done
+for exchange in 0 0.05; do
+  echo "== the same as processes, exchange_period $exchange s, with cpu_wake_latency_us:=0"
+  for _ in $(seq "$runs"); do run_suite false "$exchange" 0; done
+done
 
 for nodelets in false true; do
   echo "== real time at 100 Hz, nodelets $nodelets: odometry period deviation over $jitter_seconds s"
@@ -62,7 +71,7 @@ for nodelets in false true; do
   roslaunch -p "$port" catamaran_sim simulation.launch autopilot:=true environment_file:="$breeze" \
     nodelets:="$nodelets" >"$ROS_HOME/launch.log" 2>&1 &
   launch=$!
-  python3 "$here/scripts/odom_period_probe.py" --seconds "$jitter_seconds" --skip 5
+  "$probe" --seconds "$jitter_seconds" --skip 5 2>/dev/null | grep periods
   kill -INT $launch; wait $launch || true
   rm -rf "$ROS_HOME"
 done

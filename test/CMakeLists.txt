@@ -41,6 +41,9 @@ target_link_libraries(test_frame_conversions catamaran_ros gtest_main)
 # The checks of received messages, field by field (no master needed).
 catkin_add_gtest(test_input_checks unit/test_input_checks.cpp)
 target_link_libraries(test_input_checks catamaran_ros gtest_main)
+# The PM QoS request of dynamics_node's ~cpu_wake_latency_us.
+catkin_add_gtest(test_cpu_wake_latency unit/test_cpu_wake_latency.cpp)
+target_link_libraries(test_cpu_wake_latency catamaran_ros gtest_main)
 
 # rostests (each starts its own master; run one at a time, see scripts/test.sh).
 find_package(rostest REQUIRED)

@@ -34,6 +34,9 @@ bool DynamicsNode::readParams() {
   rtf_ = r.number("real_time_factor", 1.0, 0.0, 1000.0, "-");
   lockstep_ = r.boolean("lockstep", false);
   lockstep_timeout_ = r.number("lockstep_timeout", 1.0, 0.0, 3600.0, "s", true);
+  // PM QoS request on the CPUs' wake-up latency while the node runs (cpu_wake_latency.h);
+  // -1 (default) leaves the machine alone.
+  cpu_wake_latency_us_ = r.integer("cpu_wake_latency_us", -1, -1, 1000000);
   paused_ = r.boolean("start_paused", false);
   const std::vector<std::string> names = {"actuator_wrench", "disturbance_wrench", "current"};
   const auto required = r.texts("lockstep_inputs", {}, names);
@@ -120,6 +123,14 @@ bool DynamicsNode::readParams() {
 
 bool DynamicsNode::init() {
   if (!readParams()) return false;
+  std::string why;
+  if (cpu_wake_latency_us_ >= 0 && !cpu_wake_.request(cpu_wake_latency_us_, &why))
+    ROS_WARN("%s: ~cpu_wake_latency_us = %d: cannot request it (%s); going on with the machine's CPU idle "
+             "states (each message hop may then wait for a CPU to wake up)",
+             name_.c_str(), cpu_wake_latency_us_, why.c_str());
+  else if (cpu_wake_.held())
+    ROS_INFO("%s: CPU wake-up latency held at %d us while running (~cpu_wake_latency_us; -1 leaves it alone)",
+             name_.c_str(), cpu_wake_latency_us_);
   setupRos();
   return true;
 }

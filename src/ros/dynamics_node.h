@@ -24,6 +24,7 @@
 #include "catamaran_sim/model/capsize.h"
 #include "catamaran_sim/model/integrator.h"
 #include "catamaran_sim/model/vessel_model.h"
+#include "cpu_wake_latency.h"
 
 namespace catamaran_sim {
 namespace ros_glue {
@@ -103,6 +104,8 @@ class DynamicsNode {
   double rtf_ = 1.0;                ///< real-time factor, 0 = as fast as possible
   bool lockstep_ = false;
   double lockstep_timeout_ = 1.0;   ///< [s] wall
+  int cpu_wake_latency_us_ = -1;    ///< PM QoS request [us]; -1 = none
+  CpuWakeLatency cpu_wake_;
   bool publish_clock_ = true;
   int publish_every_ = 1;           ///< odom/tf/accel every N steps (lockstep: every exchange)
   int forces_every_ = 5;            ///< forces every N steps
