@@ -31,7 +31,7 @@
   <arg name="exchange_period" default="0.0"
        doc="lockstep: the nodes exchange state and wrenches every this [s], holding the wrenches in between; 0 = every step"/>
   <arg name="cpu_wake_latency_us" default="-1"
-       doc="dynamics_node holds this CPU wake-up latency [us] (PM QoS, /dev/cpu_dma_latency, needs root) while it runs; -1 = leave the machine alone. 0 makes lockstep runs with exchange_period about 3 times faster here (BENCHMARKS.md)"/>
+       doc="dynamics_node holds this CPU wake-up latency [us] (PM QoS, /dev/cpu_dma_latency, needs root) while it runs; -1 = leave the machine alone; 0 helps where waking an idle CPU is slow (BENCHMARKS.md)"/>
   <arg name="x" default="0.0" doc="initial east position in world [m]"/>
   <arg name="y" default="0.0" doc="initial north position in world [m]"/>
   <arg name="yaw" default="1.5707963267948966" doc="initial ROS yaw [rad]; pi/2 = heading north"/>

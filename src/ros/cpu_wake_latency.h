@@ -1,12 +1,11 @@
 /// \file cpu_wake_latency.h
 /// \brief Holds a PM QoS request on /dev/cpu_dma_latency (Linux), which keeps the CPUs out of
 /// idle states slower to leave than the given latency while the request is held (the knob
-/// real-time tools such as cyclictest use). On this project's machine, a VM, a CPU woken from
-/// idle takes of the order of a millisecond, and a node that sleeps until a message arrives
-/// pays it at every hop: holding 0 us made lockstep exchanges every 0.05 s as processes about
-/// 3 times faster, and slowed the CPU-bound exchange at every step; it did not measurably
-/// change the 100 Hz odometry period (BENCHMARKS.md, issue 7). Hence opt-in (dynamics_node's
-/// ~cpu_wake_latency_us, default -1).
+/// real-time tools such as cyclictest use). A node that sleeps until a message arrives pays a
+/// CPU's wake-up at every hop; on this project's machine, a VM, that cost varies over time:
+/// holding 0 us once made lockstep exchanges every 0.05 s as processes 3 times faster, an
+/// hour later it made no difference, and it slowed the CPU-bound exchange at every step
+/// (BENCHMARKS.md, issue 7). Hence opt-in (dynamics_node's ~cpu_wake_latency_us, default -1).
 #pragma once
 
 #include <string>
