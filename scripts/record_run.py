@@ -72,7 +72,8 @@ def main():
     recorder = rospy.get_namespace() + base  # the full name, as the master lists it
     rospy.set_param(recorder + "/topics", topics)
     rospy.set_param(recorder + "/bag", bag)
-    rospy.set_param(recorder + "/chunk_size_kb", int(rospy.get_param("~chunk_size_kb", 768)))
+    if rospy.has_param("~chunk_size_kb"):  # else the recorder's own default (rosbag's 768 kB)
+        rospy.set_param(recorder + "/chunk_size_kb", int(rospy.get_param("~chunk_size_kb")))
     manager = rospy.get_param("~nodelet_manager", "")
     if manager:
         # nodelets:=true: the recorder is a nodelet of the suite, on its stepping thread, so that
