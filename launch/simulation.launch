@@ -32,6 +32,8 @@
        doc="lockstep: the nodes exchange state and wrenches every this [s], holding the wrenches in between; 0 = every step"/>
   <arg name="cpu_wake_latency_us" default="-1"
        doc="dynamics_node holds this CPU wake-up latency [us] (PM QoS, /dev/cpu_dma_latency, needs root) while it runs; -1 = leave the machine alone; 0 helps where waking an idle CPU is slow (BENCHMARKS.md)"/>
+  <arg name="clock_max_rate" default="200"
+       doc="at most this many /clock messages per wall second [Hz]; 0 = one at every step (lockstep: every exchange)"/>
   <arg name="x" default="0.0" doc="initial east position in world [m]"/>
   <arg name="y" default="0.0" doc="initial north position in world [m]"/>
   <arg name="yaw" default="1.5707963267948966" doc="initial ROS yaw [rad]; pi/2 = heading north"/>
@@ -63,6 +65,7 @@
     <arg name="step" value="$(arg step)"/>
     <arg name="exchange_period" value="$(arg exchange_period)"/>
     <arg name="cpu_wake_latency_us" value="$(arg cpu_wake_latency_us)"/>
+    <arg name="clock_max_rate" value="$(arg clock_max_rate)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="nodelet_threads" value="$(arg nodelet_threads)"/>
     <arg name="nodelet_single_thread" value="$(arg nodelet_single_thread)"/>
@@ -83,8 +86,9 @@
         args="-d $(find catamaran_sim)/config/rviz/catamaran.rviz -f world"/>
 
   <!-- rosbag record on every topic of the namespace, /tf, /tf_static, /clock, /diagnostics,
-       started before the first step (scripts/record_run.py). -->
-  <node if="$(arg record)" name="record" pkg="catamaran_sim" type="record_run.py" output="screen">
+       started before the first step (scripts/record_run.py). Required: if the recorder cannot
+       start, the launch ends (the run would otherwise wait, paused, for ever). -->
+  <node if="$(arg record)" name="record" pkg="catamaran_sim" type="record_run.py" output="screen" required="true">
     <param name="bag" value="$(arg bag)"/>
     <param name="namespace" value="/$(arg ns)"/>
     <param name="chunk_size_kb" value="$(arg record_chunk_kb)"/>

@@ -5,9 +5,10 @@ breeze with waves, sensors, the example autopilot) and a bag recording (record:=
 Checks, and exits non-zero if one fails:
   - resident memory: every process's VmRSS, sampled every 5 wall seconds, grows by at most
     1 MB (1024 kB) from its value one wall minute into the run to the end;
-  - the bag holds every message: per topic answered at each exchange (odom, clock, accel,
+  - the bag holds every message: per topic answered at each exchange (odom, accel,
     actuator_wrench, actuator_state, disturbance_wrench, current, wind, waves) exactly
-    duration / exchange + 1, forces at 20 Hz;
+    duration / exchange + 1, forces at 20 Hz; /clock (at most ~clock_max_rate per wall
+    second) as many as the dynamics node's last line says it published;
   - no drift of sim time against step count: the odometry stamps are exactly k x exchange
     for k = 0..N, and the dynamics node's last line gives steps x step = duration.
   usage: soak.py [--hours H] [--nodelets] [--exchange S] [--bag PATH]   (after scripts/setup.sh)"""
@@ -24,7 +25,7 @@ import rosbag
 
 NAMES = ("dynamics_node", "actuator_node", "environment_nod", "sensor_node", "autopilot_node",
          "nodelet_suite", "robot_state_pub", "bag_recorder")
-PER_EXCHANGE = ("/catamaran/odom", "/clock", "/catamaran/accel", "/catamaran/actuator_wrench",
+PER_EXCHANGE = ("/catamaran/odom", "/catamaran/accel", "/catamaran/actuator_wrench",
                 "/catamaran/actuator_state", "/catamaran/disturbance_wrench", "/catamaran/current",
                 "/catamaran/wind", "/catamaran/waves")
 
@@ -103,10 +104,13 @@ def main():
     with rosbag.Bag(a.bag) as bag:
         info = bag.get_type_and_topic_info().topics
         counts = {t: info[t].message_count for t in info}
-        for t in PER_EXCHANGE + ("/catamaran/forces",):
-            print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), n))
-            if counts.get(t, 0) != n:
-                failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), n))
+        clocks = re.findall(r"dynamics_node: done: .*/clock messages (\d+)", text)
+        expected = [(t, n) for t in PER_EXCHANGE + ("/catamaran/forces",)]
+        expected.append(("/clock", int(clocks[-1]) if clocks else -1))
+        for t, want in expected:
+            print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), want))
+            if counts.get(t, 0) != want:
+                failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), want))
         period_ns = int(round(a.exchange * 1e9))
         k, bad = 0, 0
         for _, m, _ in bag.read_messages(topics=["/catamaran/odom"]):

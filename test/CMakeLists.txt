@@ -2,9 +2,20 @@
 set(TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/test/data)
 set(CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
 
+# The tests' shared helpers (test_support.h), compiled once rather than into each test.
+add_library(catamaran_test_support STATIC EXCLUDE_FROM_ALL unit/test_support.cpp)
+target_link_libraries(catamaran_test_support catamaran_core gtest)
+target_compile_definitions(catamaran_test_support PRIVATE CATAMARAN_SIM_CONFIG_DIR="${CONFIG_DIR}")
+
 function(core_gtest name)
-  catkin_add_gtest(${name} ${ARGN})
+  set(sources ${ARGN})
+  list(FIND sources unit/test_support.cpp support)
+  list(REMOVE_ITEM sources unit/test_support.cpp)
+  catkin_add_gtest(${name} ${sources})
   target_link_libraries(${name} catamaran_core gtest_main)
+  if(NOT support EQUAL -1)
+    target_link_libraries(${name} catamaran_test_support)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test/unit)
   target_compile_definitions(${name} PRIVATE
     CATAMARAN_SIM_CONFIG_DIR="${CONFIG_DIR}" TEST_DATA_DIR="${TEST_DATA_DIR}"

@@ -51,11 +51,16 @@ void ActuatorNode::publish(const ros::Time& stamp, const ActuatorLoads& l) {
   publishShared(state_pub_, s);
 
   // URDF joints about +z up: positive moves the trailing edge to starboard, as the command.
-  // At ~joint_state_rate (sim time), and again whenever time went back (a reset).
-  if (have_joints_ && stamp >= joints_time_ && (stamp - joints_time_).toSec() < joint_state_period_ - 1e-9)
+  // At most ~joint_state_rate per second of sim time and per second of wall time (above real
+  // time), and again whenever time went back (a reset).
+  const ros::WallTime wall = ros::WallTime::now();
+  if (have_joints_ && stamp >= joints_time_ &&
+      ((stamp - joints_time_).toSec() < joint_state_period_ - 1e-9 ||
+       (wall - joints_wall_).toSec() < joint_state_period_ - 1e-9))
     return;
   have_joints_ = true;
   joints_time_ = stamp;
+  joints_wall_ = wall;
   sensor_msgs::JointState j;
   j.header.stamp = stamp;
   j.name = {"rudder_port_joint", "rudder_starboard_joint", "sail_joint"};

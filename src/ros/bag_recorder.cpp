@@ -1,9 +1,62 @@
 #include "bag_recorder.h"
 
+#include <ros/serialization.h>
 #include <topic_tools/shape_shifter.h>
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
 
 namespace catamaran_sim {
 namespace ros_glue {
+namespace {
+
+// How far [s] a message's own time may lead /clock and still be taken as the time it arrived:
+// /clock is held to ~clock_max_rate per wall second (200 Hz), so at a real-time factor of 1000
+// it lags the exchanged stamps by up to 5 s.
+constexpr double kMaxLead = 60.0;
+
+}  // namespace
+
+BagRecorder::TimeSource BagRecorder::timeSourceOf(const std::string& datatype, const std::string& definition) {
+  if (datatype == "rosgraph_msgs/Clock") return TimeSource::kClock;
+  // The first field of the definition (comment and blank lines skipped).
+  std::istringstream in(definition);
+  for (std::string line; std::getline(in, line);) {
+    const size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    std::istringstream f(line.substr(b, line.find('#', b) - b));
+    std::string type, name;
+    f >> type >> name;
+    return (type == "Header" || type == "std_msgs/Header") && name == "header" ? TimeSource::kHeader
+                                                                                : TimeSource::kArrival;
+  }
+  return TimeSource::kArrival;
+}
+
+ros::Time BagRecorder::ownTime(const topic_tools::ShapeShifter& msg, TimeSource source) {
+  // A Header is seq (uint32), then stamp (sec, nsec: uint32); a Clock is the time itself.
+  const size_t offset = source == TimeSource::kHeader ? 4 : 0;
+  if (source == TimeSource::kArrival || msg.size() < offset + 8) return ros::Time();
+  buffer_.resize(msg.size());
+  ros::serialization::OStream out(buffer_.data(), static_cast<uint32_t>(buffer_.size()));
+  msg.write(out);
+  uint32_t sec = 0, nsec = 0;
+  std::memcpy(&sec, buffer_.data() + offset, 4);
+  std::memcpy(&nsec, buffer_.data() + offset + 4, 4);
+  if (nsec >= 1000000000u) return ros::Time();
+  return ros::Time(sec, nsec);
+}
+
+ros::Time BagRecorder::arrivalTime(const topic_tools::ShapeShifter& msg, TimeSource& source) {
+  const ros::Time now = std::max(ros::Time::now(), ros::TIME_MIN);
+  if (source == TimeSource::kUnknown) source = timeSourceOf(msg.getDataType(), msg.getMessageDefinition());
+  ros::Time t = std::max(now, latest_);
+  const ros::Time own = ownTime(msg, source);
+  if (own > t && (own - now).toSec() <= kMaxLead) t = own;
+  latest_ = t;
+  return t;
+}
 
 BagRecorder::BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
     : nh_(nh), pnh_(pnh), name_(pnh.getNamespace()) {}
@@ -51,12 +104,12 @@ bool BagRecorder::init() {
   }
   open_ = true;
   for (const std::string& topic : topics) {
+    sources_[topic] = TimeSource::kUnknown;
     subs_.push_back(nh_.subscribe<topic_tools::ShapeShifter>(
         topic, static_cast<uint32_t>(queue_size),
         [this, topic](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) {
-          const ros::Time now = ros::Time::now();
-          const ros::Time t = now < ros::TIME_MIN ? ros::TIME_MIN : now;
-          bag_.write(topic, t, event.getConstMessage(), event.getConnectionHeaderPtr());
+          const auto& msg = event.getConstMessage();
+          bag_.write(topic, arrivalTime(*msg, sources_[topic]), msg, event.getConnectionHeaderPtr());
           ++written_;
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));

@@ -6,6 +6,10 @@
 /// a simulation running faster than real time outruns it. This recorder subscribes with a queue
 /// of ~queue_size messages per topic (default 1e6) from the moment it starts, and writes each
 /// message stamped with the sim time it arrived at (at least 1 ns: a bag cannot hold time 0).
+/// Above real time /clock is sent at most ~clock_max_rate times per wall second and lags the
+/// state, so the time a message arrived at is the latest of: /clock, the message's own time
+/// (its header stamp, or a Clock's value, if at most 60 s ahead of /clock), and the time given
+/// to the message before it. In lockstep that is the exchange it belongs to.
 /// As a nodelet of the suite it runs on the stepping thread, so that it keeps pace with any run.
 /// ~chunk_size_kb (768 kB, rosbag's default; [1, 1048576]) trades the chunk held in memory
 /// against the index kept per chunk until the bag closes.
@@ -14,6 +18,9 @@
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 
+#include <topic_tools/shape_shifter.h>
+
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,11 +37,22 @@ class BagRecorder {
   int failureCode() const { return open_failed_ ? 1 : 2; }
 
  private:
+  enum class TimeSource { kUnknown, kHeader, kClock, kArrival };
+  /// Where a message type carries its own time: a Header first, a Clock, or nowhere.
+  static TimeSource timeSourceOf(const std::string& datatype, const std::string& definition);
+  /// The message's own time (zero if it has none).
+  ros::Time ownTime(const topic_tools::ShapeShifter& msg, TimeSource source);
+  /// The bag time of a message now arriving (class comment); `source` is cached per topic.
+  ros::Time arrivalTime(const topic_tools::ShapeShifter& msg, TimeSource& source);
+
   ros::NodeHandle nh_, pnh_;
   std::string name_, path_;
   rosbag::Bag bag_;
   bool open_ = false, open_failed_ = false;
   unsigned long written_ = 0;
+  ros::Time latest_;                          ///< the bag time given last
+  std::map<std::string, TimeSource> sources_;  ///< per topic, found at its first message
+  std::vector<uint8_t> buffer_;               ///< a message's bytes, to read its time
   std::vector<ros::Subscriber> subs_;
 };
 

@@ -41,6 +41,10 @@ bool DynamicsNode::readParams() {
   const std::vector<std::string> names = {"actuator_wrench", "disturbance_wrench", "current"};
   const auto required = r.texts("lockstep_inputs", {}, names);
   publish_clock_ = r.boolean("publish_clock", true);
+  // At most this many /clock messages per wall second (0 = at every step, or every exchange in
+  // lockstep): above real time, /clock to every node at every step costs more than the physics.
+  const double clock_max_rate = r.number("clock_max_rate", 200.0, 0.0, 1e6, "Hz (wall)");
+  clock_min_interval_ = clock_max_rate > 0.0 ? 1.0 / clock_max_rate : 0.0;
   const double publish_rate = r.number("publish_rate", 100.0, 0.0, 1e6, "Hz", true);
   const double forces_rate = r.number("forces_rate", 20.0, 0.0, 1e6, "Hz", true);
   // Lockstep exchange: the state goes out and the answers come back every exchange_period;
@@ -318,8 +322,10 @@ void DynamicsNode::waitForLockstepInputs() {
     }
     if (starting && now >= resend) {
       publishState();
+      publishClock(ClockSend::kAlways);
       resend = now + ros::WallDuration(0.2);
     }
+    publishClock(ClockSend::kIfDue);  // one held back by ~clock_max_rate, once it is due
     // Wake at least every 50 ms to notice a publisher that has gone.
     queue_->callAvailable(std::min({deadline, resend, now + ros::WallDuration(0.05)}) - now);
   }
@@ -382,6 +388,9 @@ int DynamicsNode::run() {
     queue_->callAvailable();
     publishDiagnostics();
     if (paused_ || failed_) {
+      // Paused (or stopped) after a /clock held back by ~clock_max_rate: show the time last due.
+      // (Paused at the start, the first /clock comes with the first state.)
+      if (clock_sent_ > 0) publishClock(ClockSend::kIfBehind);
       queue_->callAvailable(ros::WallDuration(0.01));
       continue;
     }
@@ -389,10 +398,8 @@ int DynamicsNode::run() {
     if (k_ % publish_every_ == 0) {
       publishState();
       if (lockstep_) waitForLockstepInputs();
-    } else if (publish_clock_ && !lockstep_) {  // in lockstep the clock moves at exchanges
-      rosgraph_msgs::Clock c;
-      c.clock = simTime();
-      publishShared(clock_pub_, c);
+    } else if (!lockstep_) {  // in lockstep the clock moves at exchanges
+      publishClock(ClockSend::kIfDue);
     }
     const model::StateVector before = x_;
     model::step(*model_, integrator_, attitude_, currentInputs(), step_, x_);
@@ -410,6 +417,7 @@ int DynamicsNode::run() {
   }
   if (end_k && k_ >= end_k) {
     publishState();  // the final state at t = duration
+    publishClock(ClockSend::kIfBehind);
     if (lockstep_) waitForLockstepInputs();  // and the other nodes' answers to it
     // Stay a while so that subscribers (a bag recorder) receive the last messages before
     // the launch shuts down with this required node.
@@ -426,9 +434,9 @@ int DynamicsNode::run() {
     std::fclose(f);
   }
   ROS_INFO("%s: done: %lu steps (%.3f s simulated) in %.3f s wall: %.0f steps/s, real-time factor %.1f, "
-           "resident memory %ld kB",
+           "resident memory %ld kB, /clock messages %lu",
            name_.c_str(), static_cast<unsigned long>(k_), simTime().toSec(), wall, k_ / wall,
-           simTime().toSec() / wall, rss_kb);
+           simTime().toSec() / wall, rss_kb, static_cast<unsigned long>(clock_sent_));
   publishDiagnostics(true);
   return failed_ ? 3 : 0;
 }

@@ -74,6 +74,13 @@ class DynamicsNode {
   void onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::ConstPtr& msg);
   void onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg);
   void onClock(const rosgraph_msgs::Clock::ConstPtr& msg);
+  /// /clock shows the sim time of the last step begun (the state of the step being exchanged).
+  enum class ClockSend {
+    kIfDue,     ///< sim time is due: sent unless shown, or sent less than 1 / ~clock_max_rate ago (wall)
+    kIfBehind,  ///< the time last due, if held back by ~clock_max_rate (paused, or at the end)
+    kAlways,    ///< sim time, again (a lockstep re-send at start-up, for late subscribers)
+  };
+  void publishClock(ClockSend when);
   void reject(HeldInput& in, const std::string& why);
   static std::string stampProblem(const ros::Time& stamp, const ros::Time& held);
   bool onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Reset::Response& res);
@@ -107,6 +114,7 @@ class DynamicsNode {
   int cpu_wake_latency_us_ = -1;    ///< PM QoS request [us]; -1 = none
   CpuWakeLatency cpu_wake_;
   bool publish_clock_ = true;
+  double clock_min_interval_ = 0.0; ///< [s] wall between /clock messages (1 / ~clock_max_rate; 0 = none)
   int publish_every_ = 1;           ///< odom/tf/accel every N steps (lockstep: every exchange)
   int forces_every_ = 5;            ///< forces every N steps
   double duration_ = 0.0;           ///< [s] sim; 0 = run until shut down
@@ -124,6 +132,10 @@ class DynamicsNode {
   bool failed_ = false;             ///< the state went non-finite: integration stopped
   std::string last_problem_;
   ros::Time clock_in_;              ///< latest /clock when following another clock owner
+  ros::Time clock_due_;             ///< the sim time /clock should show
+  ros::Time clock_out_;             ///< latest sim time published on /clock
+  ros::WallTime clock_out_wall_;    ///< when it was published
+  uint64_t clock_sent_ = 0;         ///< /clock messages published
 
   HeldInput actuator_{"actuator_wrench"};
   HeldInput disturbance_{"disturbance_wrench"};

@@ -46,13 +46,25 @@ void DynamicsNode::publishStaticFrames() {
       makeTransform(base_frame_, base_frd_frame_, Eigen::Vector3d::Zero(), frames::frdFromFlu(), t0)});
 }
 
+void DynamicsNode::publishClock(ClockSend when) {
+  if (!publish_clock_) return;
+  if (when != ClockSend::kIfBehind) clock_due_ = simTime();
+  const ros::Time t = clock_due_;
+  const ros::WallTime now = ros::WallTime::now();
+  const bool shown = clock_sent_ > 0 && clock_out_ == t;
+  if (when != ClockSend::kAlways && shown) return;
+  if (when == ClockSend::kIfDue && clock_sent_ > 0 && (now - clock_out_wall_).toSec() < clock_min_interval_) return;
+  rosgraph_msgs::Clock c;
+  c.clock = t;
+  publishShared(clock_pub_, c);
+  clock_out_ = t;
+  clock_out_wall_ = now;
+  ++clock_sent_;
+}
+
 void DynamicsNode::publishState() {
   const ros::Time stamp = simTime();
-  if (publish_clock_) {
-    rosgraph_msgs::Clock c;
-    c.clock = stamp;
-    publishShared(clock_pub_, c);
-  }
+  publishClock(ClockSend::kIfDue);
   const Eigen::Vector3d p_ned = x_.segment<3>(model::kPos);
   const model::Vec6 nu = x_.segment<6>(model::kNu);
   nav_msgs::Odometry odom;
@@ -169,6 +181,7 @@ void DynamicsNode::publishDiagnostics(bool force) {
   }
   addValue(s, "sim_time [s]", std::to_string(simTime().toSec()));
   addValue(s, "steps per second", std::to_string(achieved_rate_));
+  addValue(s, "clock messages", std::to_string(clock_sent_));
   addValue(s, "real-time factor", std::to_string(achieved_rtf_));
   addValue(s, "paused", paused_ ? "true" : "false");
   for (const HeldInput* in : inputs_) {

@@ -1,6 +1,10 @@
 """Helpers shared by the rostests: frame conversions written independently of the C++ header
 (REP 103 ENU/FLU <-> Fossen NED/FRD), waiting on topics in sim time, diagnostics lookup."""
 import math
+import os
+import signal
+import subprocess
+import tempfile
 import time
 
 import rospy
@@ -230,3 +234,27 @@ def lockstep_problems(rec, odom, answers, t0, t1, step, period=None):
             missing = sorted(set(want) - set(got))[:3]
             problems.append("%s: %d stamps, %d wanted (missing e.g. %s)" % (name, len(got), len(want), missing))
     return len(window), problems
+
+
+def start_rostest(who, args, tmp):
+    """Starts `rostest catamaran_sim ARGS...` with a ROS_HOME of its own under `tmp`, so that
+    runs may overlap; returns its Popen (output captured)."""
+    cmd = ["rostest", "catamaran_sim"] + args
+    print("%s: %s" % (who, " ".join(cmd)), flush=True)
+    env = dict(os.environ, ROS_HOME=tempfile.mkdtemp(prefix="ros_home_", dir=tmp))
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+
+
+def finish_rostest(run, out, what):
+    """Waits for a start_rostest run; unless it passed and wrote `out`, prints the end of its
+    output and fails the test with `what`."""
+    text = run.communicate()[0]
+    if run.returncode != 0 or not os.path.exists(out):
+        print(text[-6000:])
+        raise SystemExit(what + " failed")
+
+
+def interrupt_rostest(run):
+    """Stops a start_rostest run: on SIGINT rostest shuts its launch down."""
+    run.send_signal(signal.SIGINT)
+    run.communicate()

@@ -2,10 +2,15 @@
 """A recorded run holds every message (one ctest): simulation.launch with record:=true,
 lockstep, as fast as possible, gusts and waves, for DURATION s of sim time. In lockstep every
 answering node publishes exactly once per odometry message, so the bag must hold, per topic:
-odom, clock and each answer to it: DURATION / step + 1; forces: at its rate; sensors (if
-running) at theirs. Also checks that the odometry stamps are t_k = k h without a gap, and
-that scripts/plot_run.py runs on the bag and writes its two PNGs."""
+odom and each answer to it: DURATION / step + 1; forces: at its rate; sensors (if running) at
+theirs; /clock (at most ~clock_max_rate per wall second): as many as the dynamics node says
+it published, rising, each at a step, the last at DURATION. Also checks that the odometry
+stamps are t_k = k h without a gap, that no odometry message has a bag time before its stamp
+(the recorder's arrival time: /clock lags the exchanged state), and that scripts/plot_run.py
+runs on the bag and writes its two PNGs."""
 import os
+import re
+import shutil
 import socket
 import subprocess
 import sys
@@ -41,15 +46,19 @@ def main():
         print(r.stdout[-6000:])
         print("FAILED: no bag written")
         return 1
-    counts, odom_stamps = {}, []
+    counts, odom_stamps, odom_early, odom_lag, clocks = {}, [], 0, 0.0, []
     with rosbag.Bag(bag_path) as bag:
-        for topic, m, _ in bag.read_messages():
+        for topic, m, t in bag.read_messages():
             counts[topic] = counts.get(topic, 0) + 1
             if topic == "/catamaran/odom":
                 odom_stamps.append(m.header.stamp.to_nsec())
+                odom_early += t < m.header.stamp
+                odom_lag = max(odom_lag, (t - m.header.stamp).to_sec())
+            elif topic == "/clock":
+                clocks.append(m.clock.to_nsec())
     steps = int(round(duration / STEP)) + 1
     failures = []
-    every_step = ["/catamaran/odom", "/clock", "/catamaran/actuator_wrench", "/catamaran/actuator_state",
+    every_step = ["/catamaran/odom", "/catamaran/actuator_wrench", "/catamaran/actuator_state",
                   "/catamaran/disturbance_wrench", "/catamaran/current", "/catamaran/wind", "/catamaran/waves",
                   "/catamaran/accel"]
     for t in every_step:
@@ -62,6 +71,20 @@ def main():
                                                                expected_forces))
     if counts.get("/catamaran/forces", 0) != expected_forces:
         failures.append("/catamaran/forces: %d, expected %d" % (counts.get("/catamaran/forces", 0), expected_forces))
+    published = re.findall(r"dynamics_node: done: .*/clock messages (\d+)", r.stdout)
+    sent = int(published[-1]) if published else -1
+    step_ns = int(round(STEP * 1e9))
+    print("test_bag_record: %-32s %6d messages (the dynamics node published %d), last %.3f s"
+          % ("/clock", len(clocks), sent, clocks[-1] * 1e-9 if clocks else -1))
+    if len(clocks) != sent:
+        failures.append("/clock: %d messages, the dynamics node published %d" % (len(clocks), sent))
+    if (any(b <= a for a, b in zip(clocks, clocks[1:])) or any(c % step_ns for c in clocks)
+            or not clocks or clocks[-1] != int(round(duration * 1e9))):
+        failures.append("/clock does not rise by whole steps to %g s" % duration)
+    print("test_bag_record: %d odometry messages with a bag time before their stamp; bag time - stamp at "
+          "most %.3f s" % (odom_early, odom_lag))
+    if odom_early:
+        failures.append("%d odometry messages recorded at a time before their stamp" % odom_early)
     want = [int(round(k * STEP * 1e9)) for k in range(steps)]
     if sorted(odom_stamps) != want:
         failures.append("odometry stamps are not t_k = k h for k = 0..%d" % (steps - 1))
@@ -74,8 +97,9 @@ def main():
     else:
         print("test_bag_record: plot_run.py wrote " + ", ".join(pngs))
     if failures:
-        print("FAILED: " + "; ".join(failures))
+        print("FAILED: " + "; ".join(failures) + " (the bag is kept: %s)" % bag_path)
         return 1
+    shutil.rmtree(tmp, ignore_errors=True)
     print("test_bag_record: passed")
     return 0
 

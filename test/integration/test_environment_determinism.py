@@ -6,6 +6,7 @@ that they vary (gusts and waves are on), and that the odometry is identical too 
 node uses the wind and current of the odometry's own stamp in lockstep)."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -29,8 +30,11 @@ def flat(v):
 def main():
     duration = float(os.environ.get("ENVIRONMENT_DURATION", "5"))
     tmp = tempfile.mkdtemp(prefix="environment_")
-    a = run_record("1", os.path.join(tmp, "rtf1.json"), duration)
-    b = run_record("0", os.path.join(tmp, "rtf0.json"), duration)
+    try:
+        a = run_record("1", os.path.join(tmp, "rtf1.json"), duration)
+        b = run_record("0", os.path.join(tmp, "rtf0.json"), duration)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     failures = []
     for key in ("wind", "current", "elevation", "odom"):
         common = sorted(set(a[key]) & set(b[key]), key=int)

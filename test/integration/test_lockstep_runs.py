@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Lockstep acceptance, as one ctest: three 60 s lockstep runs of dynamics_node with a node that
 answers every odometry message with a constant body wrench, two as fast as possible and one at
-real-time factor 1. Asserts (1) the three odometry sequences are byte-identical, and (2) they
+real-time factor 1 (which overlaps the other two). Asserts (1) the three odometry sequences are byte-identical, and (2) they
 match `simulate` run with that external_wrench and the same step to 1e-9 (the nodes add
 transport, not physics)."""
 import csv
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -27,14 +28,9 @@ external_wrench: [120.0, -20.0, 0.0, 5.0, 0.0, -15.0]
 """
 
 
-def run_record(rtf, out, duration):
-    cmd = ["rostest", "catamaran_sim", "lockstep_record.test", "rtf:=%s" % rtf, "out:=%s" % out,
-           "duration:=%s" % duration]
-    print("test_lockstep_runs: " + " ".join(cmd), flush=True)
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if r.returncode != 0 or not os.path.exists(out):
-        print(r.stdout[-6000:])
-        raise SystemExit("lockstep run at real_time_factor %s failed" % rtf)
+def start_record(rtf, out, duration, tmp):
+    return u.start_rostest("test_lockstep_runs", ["lockstep_record.test", "rtf:=%s" % rtf, "out:=%s" % out,
+                                                  "duration:=%s" % duration], tmp)
 
 
 def read_records(path):
@@ -52,11 +48,25 @@ def main():
         raise SystemExit("usage: test_lockstep_runs.py PATH_OF_SIMULATE")
     duration = float(os.environ.get("LOCKSTEP_DURATION", "60"))
     tmp = tempfile.mkdtemp(prefix="lockstep_")
-    runs = [("0", "a"), ("0", "b"), ("1", "c")]
-    files = {}
-    for rtf, tag in runs:
-        files[tag] = os.path.join(tmp, tag + ".bin")
-        run_record(rtf, files[tag], duration)
+    try:
+        return compare(duration, tmp)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def compare(duration, tmp):
+    files = {tag: os.path.join(tmp, tag + ".bin") for tag in "abc"}
+    # The run at real-time factor 1 (c) takes `duration` of wall time, mostly waiting: the two
+    # as fast as possible (a, b) run one after the other meanwhile. Lockstep makes each run's
+    # odometry independent of what else the machine does.
+    slow = start_record("1", files["c"], duration, tmp)
+    try:
+        for tag in "ab":
+            u.finish_rostest(start_record("0", files[tag], duration, tmp), files[tag], "lockstep run " + tag)
+    except BaseException:
+        u.interrupt_rostest(slow)
+        raise
+    u.finish_rostest(slow, files["c"], "lockstep run c (real-time factor 1)")
     a = open(files["a"], "rb").read()
     failures = []
     for tag in ("b", "c"):

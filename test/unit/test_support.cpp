@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -68,11 +69,35 @@ Csv readCsv(const std::string& path) {
   return csv;
 }
 
+namespace {
+
+/// One directory per test process under /tmp, removed with everything in it at exit.
+class TempRoot {
+ public:
+  TempRoot() {
+    char tmpl[] = "/tmp/catamaran_test_XXXXXX";
+    if (const char* d = mkdtemp(tmpl)) dir_ = d;
+  }
+  ~TempRoot() {
+    std::error_code ignored;
+    if (!dir_.empty()) std::filesystem::remove_all(dir_, ignored);
+  }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
+
+}  // namespace
+
 std::string writeTempFile(const std::string& name, const std::string& text) {
-  char tmpl[] = "/tmp/catamaran_test_XXXXXX";
-  const char* dir = mkdtemp(tmpl);
-  EXPECT_NE(dir, nullptr);
-  const std::string path = std::string(dir) + "/" + name;
+  static TempRoot root;
+  static int calls = 0;
+  EXPECT_FALSE(root.dir().empty()) << "cannot make a directory under /tmp";
+  // A directory per call: tests write the same file name more than once.
+  const std::string dir = root.dir() + "/" + std::to_string(calls++);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
