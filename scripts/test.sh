@@ -12,5 +12,6 @@ export ROS_HOME="$here/_build/ros_home" ROSCONSOLE_STDOUT_LINE_BUFFERED=1 ROS_HO
 unset ROS_IP
 mkdir -p "$ROS_HOME"
 cd "$here/_build"
-# One test at a time (rostests share ~/.ros); ctest exits non-zero on any failure.
-ctest --output-on-failure --timeout 900 "$@"
+# Two jobs, but every test that runs in real time or checks timing runs alone (RUN_SERIAL in
+# test/CMakeLists.txt); ctest exits non-zero on any failure.
+ctest --output-on-failure --timeout 900 -j2 "$@"

@@ -96,3 +96,16 @@ core_gtest(test_autopilot unit/test_autopilot.cpp)
 
 # The URDF parses and has its parts and joints.
 add_test(NAME check_urdf COMMAND ${PROJECT_SOURCE_DIR}/test/integration/check_urdf.sh)
+
+# scripts/test.sh runs ctest with two jobs. The lockstep comparisons, whose runs at real-time
+# factor 1 mostly wait, the unit tests and the file checks may run beside each other: in
+# lockstep a run's messages do not depend on the machine's load. Every other test (runs in
+# real time, timing and timeout checks) runs alone.
+set(PARALLEL_SAFE_TESTS lockstep_runs_identical_and_match_simulate autopilot_lockstep_identical_at_any_rtf
+  environment_deterministic_at_any_rtf check_urdf core_includes_no_ros core_include_check_rejects_ros_header)
+get_property(all_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${all_tests})
+  if(NOT t IN_LIST PARALLEL_SAFE_TESTS AND NOT t MATCHES "^_ctest_catamaran_sim_gtest_")
+    set_tests_properties(${t} PROPERTIES RUN_SERIAL TRUE)
+  endif()
+endforeach()
