@@ -11,7 +11,8 @@ Checks, and exits non-zero if one fails:
     second) as many as the dynamics node's last line says it published;
   - no drift of sim time against step count: the odometry stamps are exactly k x exchange
     for k = 0..N, and the dynamics node's last line gives steps x step = duration.
-  usage: soak.py [--hours H] [--nodelets] [--exchange S] [--bag PATH]   (after scripts/setup.sh)"""
+  usage: soak.py [--hours H] [--nodelets] [--exchange S] [--bag PATH] [--chunk-kb KB]
+         (after scripts/setup.sh)"""
 import argparse
 import os
 import re
@@ -50,6 +51,10 @@ def main():
     ap.add_argument("--nodelets", action="store_true")
     ap.add_argument("--exchange", type=float, default=0.05, help="lockstep exchange_period [s]")
     ap.add_argument("--bag", default="/tmp/catamaran_soak.bag")
+    # rosbag keeps, for every chunk written, its entry in the bag's chunk list with a count per
+    # connection (about 2 kB with the suite's 40 topics) until the bag closes: 32 MB chunks
+    # grew the recorder by 0.8 kB/s, 1.1 MB over the soak; 64 MB chunks halve that.
+    ap.add_argument("--chunk-kb", type=int, default=65536, help="the recorder's ~chunk_size_kb")
     a = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     duration = a.hours * 3600.0
@@ -61,7 +66,7 @@ def main():
     log_path = a.bag + ".log"
     cmd = ["roslaunch", "-p", str(port), "catamaran_sim", "simulation.launch", "lockstep:=true",
            "real_time_factor:=0", "duration:=%g" % duration, "autopilot:=true", "record:=true",
-           "bag:=" + a.bag, "record_chunk_kb:=32768", "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
+           "bag:=" + a.bag, "record_chunk_kb:=%d" % a.chunk_kb, "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
            "environment_file:=" + os.path.join(root, "config", "environment", "breeze.yaml")]
     print("soak: " + " ".join(cmd), flush=True)
     wall0 = time.monotonic()
