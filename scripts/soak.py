@@ -51,10 +51,10 @@ def main():
     ap.add_argument("--nodelets", action="store_true")
     ap.add_argument("--exchange", type=float, default=0.05, help="lockstep exchange_period [s]")
     ap.add_argument("--bag", default="/tmp/catamaran_soak.bag")
-    # rosbag keeps, for every chunk written, its entry in the bag's chunk list with a count per
-    # connection (about 2 kB with the suite's 40 topics) until the bag closes: 32 MB chunks
-    # grew the recorder by 0.8 kB/s, 1.1 MB over the soak; 64 MB chunks halve that.
-    ap.add_argument("--chunk-kb", type=int, default=65536, help="the recorder's ~chunk_size_kb")
+    # rosbag keeps, for every chunk written, its entry in the bag's chunk list until the bag
+    # closes. Measured (BENCHMARKS.md): 32 MB chunks grew the suite steadily by 1.2 MB over the
+    # day; 64 MB chunks by a 7.3 MB step in the first minutes, then not at all.
+    ap.add_argument("--chunk-kb", type=int, default=32768, help="the recorder's ~chunk_size_kb")
     a = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     duration = a.hours * 3600.0

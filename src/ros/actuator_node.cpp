@@ -58,8 +58,8 @@ bool ActuatorNode::readParams() {
   command_period_ns_ = std::llround(command_period * 1e9);
   propellers_enabled_ = r.boolean("propellers_enabled", false);
   // joint_states feed robot_state_publisher, which asks the master for tf_prefix at every
-  // message: at every odometry of a fast lockstep run it kept the master 40 % busy. So at most
-  // this rate in sim time and in wall time (above real time the wall limit holds).
+  // message: at every odometry of a fast lockstep run it kept the master 40 % busy. So this
+  // rate in sim time, and at most twice it in wall time (the limit above real time).
   joint_state_period_ = 1.0 / r.number("joint_state_rate", 20.0, 0.0, 1000.0, "Hz", true);
   const std::string prefix = r.framePrefix("frame_prefix");
   world_frame_ = r.frame("world_frame", "world");

@@ -136,7 +136,7 @@ class ActuatorNode {
   ros::Time odom_time_;             ///< stamp of the last odometry processed
   double joint_state_period_ = 0.05;  ///< [s] sim and wall, between joint_states
   ros::Time joints_time_;           ///< stamp of the last joint_states
-  ros::WallTime joints_wall_;       ///< when the last joint_states went out
+  ros::WallTime joints_wall_;       ///< when the last joint_states went out (wall)
   bool have_joints_ = false;
   bool failsafe_ = false;
   unsigned long failsafe_episodes_ = 0;

@@ -51,12 +51,13 @@ void ActuatorNode::publish(const ros::Time& stamp, const ActuatorLoads& l) {
   publishShared(state_pub_, s);
 
   // URDF joints about +z up: positive moves the trailing edge to starboard, as the command.
-  // At most ~joint_state_rate per second of sim time and per second of wall time (above real
-  // time), and again whenever time went back (a reset).
+  // At ~joint_state_rate in sim time, but no more than twice that per second of wall time
+  // (above real time; twice, so that a run at real time is never held back by its jitter), and
+  // again whenever time went back (a reset).
   const ros::WallTime wall = ros::WallTime::now();
   if (have_joints_ && stamp >= joints_time_ &&
       ((stamp - joints_time_).toSec() < joint_state_period_ - 1e-9 ||
-       (wall - joints_wall_).toSec() < joint_state_period_ - 1e-9))
+       (wall - joints_wall_).toSec() < 0.5 * joint_state_period_))
     return;
   have_joints_ = true;
   joints_time_ = stamp;
