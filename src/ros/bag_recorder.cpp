@@ -104,12 +104,11 @@ bool BagRecorder::init() {
   }
   open_ = true;
   for (const std::string& topic : topics) {
-    sources_[topic] = TimeSource::kUnknown;
     subs_.push_back(nh_.subscribe<topic_tools::ShapeShifter>(
         topic, static_cast<uint32_t>(queue_size),
-        [this, topic](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) {
+        [this, topic, source = TimeSource::kUnknown](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) mutable {
           const auto& msg = event.getConstMessage();
-          bag_.write(topic, arrivalTime(*msg, sources_[topic]), msg, event.getConnectionHeaderPtr());
+          bag_.write(topic, arrivalTime(*msg, source), msg, event.getConnectionHeaderPtr());
           ++written_;
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));

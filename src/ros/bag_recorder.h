@@ -20,7 +20,6 @@
 
 #include <topic_tools/shape_shifter.h>
 
-#include <map>
 #include <string>
 #include <vector>
 
@@ -42,7 +41,7 @@ class BagRecorder {
   static TimeSource timeSourceOf(const std::string& datatype, const std::string& definition);
   /// The message's own time (zero if it has none).
   ros::Time ownTime(const topic_tools::ShapeShifter& msg, TimeSource source);
-  /// The bag time of a message now arriving (class comment); `source` is cached per topic.
+  /// The bag time of a message now arriving (class comment); `source` is kept by each topic's callback.
   ros::Time arrivalTime(const topic_tools::ShapeShifter& msg, TimeSource& source);
 
   ros::NodeHandle nh_, pnh_;
@@ -51,7 +50,6 @@ class BagRecorder {
   bool open_ = false, open_failed_ = false;
   unsigned long written_ = 0;
   ros::Time latest_;                          ///< the bag time given last
-  std::map<std::string, TimeSource> sources_;  ///< per topic, found at its first message
   std::vector<uint8_t> buffer_;               ///< a message's bytes, to read its time
   std::vector<ros::Subscriber> subs_;
 };
