@@ -128,8 +128,7 @@ target_include_directories(sensor_node PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(sensor_node catamaran_ros ${GEOGRAPHICLIB_LIBRARY})
 # A recorder that loses no message of a faster-than-real-time run (scripts/record_run.py).
 add_executable(bag_recorder src/nodes/bag_recorder.cpp src/ros/bag_recorder.cpp)
-target_include_directories(bag_recorder PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(bag_recorder ${catkin_LIBRARIES})
+target_link_libraries(bag_recorder catamaran_ros)
 # The example autopilot (sensor topics in, cmd out); GeographicLib (above) for the GPS datum.
 add_executable(autopilot_node src/nodes/autopilot_node.cpp src/ros/autopilot_node.cpp src/ros/autopilot_control.cpp)
 target_include_directories(autopilot_node PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})

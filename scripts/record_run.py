@@ -74,6 +74,8 @@ def main():
     rospy.set_param(recorder + "/bag", bag)
     if rospy.has_param("~chunk_size_kb"):  # else the recorder's own default (rosbag's 768 kB)
         rospy.set_param(recorder + "/chunk_size_kb", int(rospy.get_param("~chunk_size_kb")))
+    if rospy.has_param("~split_size_mb"):  # else one file
+        rospy.set_param(recorder + "/split_size_mb", int(rospy.get_param("~split_size_mb")))
     manager = rospy.get_param("~nodelet_manager", "")
     if manager:
         # nodelets:=true: the recorder is a nodelet of the suite, on its stepping thread, so that

@@ -11,7 +11,7 @@ Checks, and exits non-zero if one fails:
     second) as many as the dynamics node's last line says it published;
   - no drift of sim time against step count: the odometry stamps are exactly k x exchange
     for k = 0..N, and the dynamics node's last line gives steps x step = duration.
-  usage: soak.py [--hours H] [--nodelets] [--exchange S] [--bag PATH] [--chunk-kb KB]
+  usage: soak.py [--hours H] [--nodelets] [--exchange S] [--bag PATH] [--chunk-kb KB] [--split-mb MB]
          (after scripts/setup.sh)"""
 import argparse
 import os
@@ -45,6 +45,17 @@ def rss_by_process():
     return out
 
 
+def bag_files(path, split_mb):
+    """The files of the recording, in order: `path`, or split, its parts stem_0.bag, stem_1.bag, ..."""
+    if not split_mb:
+        return [path] if os.path.exists(path) else []
+    stem = path[:-4] if path.endswith(".bag") else path
+    files = []
+    while os.path.exists("%s_%d.bag" % (stem, len(files))):
+        files.append("%s_%d.bag" % (stem, len(files)))
+    return files
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--hours", type=float, default=float(os.environ.get("SIM_HOURS", "24")))
@@ -55,6 +66,8 @@ def main():
     # closes. Measured (BENCHMARKS.md): 32 MB chunks grew the suite steadily by 1.2 MB over the
     # day; 64 MB chunks by a 7.3 MB step in the first minutes, then not at all.
     ap.add_argument("--chunk-kb", type=int, default=32768, help="the recorder's ~chunk_size_kb")
+    # ... so the bag is split into files of 2 GB (64 chunks each): closing each frees its list.
+    ap.add_argument("--split-mb", type=int, default=2048, help="the recorder's ~split_size_mb (0: one file)")
     a = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     duration = a.hours * 3600.0
@@ -64,9 +77,12 @@ def main():
     s.close()
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)
     log_path = a.bag + ".log"
+    for stale in bag_files(a.bag, a.split_mb):
+        os.remove(stale)
     cmd = ["roslaunch", "-p", str(port), "catamaran_sim", "simulation.launch", "lockstep:=true",
            "real_time_factor:=0", "duration:=%g" % duration, "autopilot:=true", "record:=true",
-           "bag:=" + a.bag, "record_chunk_kb:=%d" % a.chunk_kb, "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
+           "bag:=" + a.bag, "record_chunk_kb:=%d" % a.chunk_kb,
+           "record_split_mb:=%d" % a.split_mb, "exchange_period:=%g" % a.exchange, "nodelets:=%s" % str(a.nodelets).lower(),
            "environment_file:=" + os.path.join(root, "config", "environment", "breeze.yaml")]
     print("soak: " + " ".join(cmd), flush=True)
     wall0 = time.monotonic()
@@ -106,25 +122,31 @@ def main():
         if g > 1024:
             failures.append("%s grew by %d kB" % (k, g))
     n = int(round(duration / a.exchange)) + 1
-    with rosbag.Bag(a.bag) as bag:
-        info = bag.get_type_and_topic_info().topics
-        counts = {t: info[t].message_count for t in info}
-        clocks = re.findall(r"dynamics_node: done: .*/clock messages (\d+)", text)
-        expected = [(t, n) for t in PER_EXCHANGE + ("/catamaran/forces",)]
-        expected.append(("/clock", int(clocks[-1]) if clocks else -1))
-        for t, want in expected:
-            print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), want))
-            if counts.get(t, 0) != want:
-                failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), want))
-        period_ns = int(round(a.exchange * 1e9))
-        k, bad = 0, 0
-        for _, m, _ in bag.read_messages(topics=["/catamaran/odom"]):
-            bad += m.header.stamp.to_nsec() != k * period_ns
-            k += 1
-        print("soak: %d odometry stamps, %d not at k x %.3f s; %d messages in all, bag %.2f GB"
-              % (k, bad, a.exchange, sum(counts.values()), os.path.getsize(a.bag) / 1e9))
-        if bad:
-            failures.append("%d odometry stamps off k x exchange_period" % bad)
+    files = bag_files(a.bag, a.split_mb)
+    counts = {}
+    for path in files:
+        with rosbag.Bag(path) as bag:
+            for t, i in bag.get_type_and_topic_info().topics.items():
+                counts[t] = counts.get(t, 0) + i.message_count
+    print("soak: %d bag files, %.2f GB" % (len(files), sum(os.path.getsize(f) for f in files) / 1e9))
+    clocks = re.findall(r"dynamics_node: done: .*/clock messages (\d+)", text)
+    expected = [(t, n) for t in PER_EXCHANGE + ("/catamaran/forces",)]
+    expected.append(("/clock", int(clocks[-1]) if clocks else -1))
+    for t, want in expected:
+        print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), want))
+        if counts.get(t, 0) != want:
+            failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), want))
+    period_ns = int(round(a.exchange * 1e9))
+    k, bad = 0, 0
+    for path in files:
+        with rosbag.Bag(path) as bag:
+            for _, m, _ in bag.read_messages(topics=["/catamaran/odom"]):
+                bad += m.header.stamp.to_nsec() != k * period_ns
+                k += 1
+    print("soak: %d odometry stamps, %d not at k x %.3f s; %d messages in all"
+          % (k, bad, a.exchange, sum(counts.values())))
+    if bad:
+        failures.append("%d odometry stamps off k x exchange_period" % bad)
     if failures:
         print("soak: FAILED: " + "; ".join(failures))
         return 1

@@ -77,6 +77,11 @@ set_tests_properties(environment_deterministic_at_any_rtf PROPERTIES TIMEOUT 300
 add_test(NAME bag_holds_every_message
   COMMAND ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_bag_record.py)
 set_tests_properties(bag_holds_every_message PROPERTIES TIMEOUT 600)
+# ... and, as nodelets, split into files of 1 MB (as rosbag record --split --size=1).
+add_test(NAME bag_split_holds_every_message
+  COMMAND ${CMAKE_COMMAND} -E env BAG_SPLIT_MB=1 BAG_CHUNK_KB=128 BAG_NODELETS=1
+    ${CATKIN_ENV} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_bag_record.py)
+set_tests_properties(bag_split_holds_every_message PROPERTIES TIMEOUT 600)
 
 # The example autopilot: the default course (with a tack), a heading step; lockstep with it.
 foreach(t autopilot autopilot_heading_step example_autopilot)
@@ -97,11 +102,11 @@ core_gtest(test_autopilot unit/test_autopilot.cpp)
 # The URDF parses and has its parts and joints.
 add_test(NAME check_urdf COMMAND ${PROJECT_SOURCE_DIR}/test/integration/check_urdf.sh)
 
-# scripts/test.sh runs ctest with two jobs. The lockstep comparisons, whose runs at real-time
+# scripts/test.sh runs ctest with two jobs. The lockstep comparisons (and the split bag run), whose runs at real-time
 # factor 1 mostly wait, the unit tests and the file checks may run beside each other: in
 # lockstep a run's messages do not depend on the machine's load. Every other test (runs in
 # real time, timing and timeout checks) runs alone.
-set(PARALLEL_SAFE_TESTS lockstep_runs_identical_and_match_simulate autopilot_lockstep_identical_at_any_rtf
+set(PARALLEL_SAFE_TESTS lockstep_runs_identical_and_match_simulate autopilot_lockstep_identical_at_any_rtf bag_split_holds_every_message
   environment_deterministic_at_any_rtf check_urdf core_includes_no_ros core_include_check_rejects_ros_header)
 get_property(all_tests DIRECTORY PROPERTY TESTS)
 foreach(t ${all_tests})

@@ -1,5 +1,7 @@
 #include "bag_recorder.h"
 
+#include "catamaran_sim/ros/param_reader.h"
+
 #include <ros/serialization.h>
 #include <topic_tools/shape_shifter.h>
 
@@ -63,57 +65,80 @@ BagRecorder::BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
 
 BagRecorder::~BagRecorder() {
   subs_.clear();
-  if (!open_) return;
-  bag_.close();
-  ROS_INFO("%s: wrote %lu messages to %s", name_.c_str(), written_, path_.c_str());
+  closeFile();
+  if (split_bytes_ > 0) ROS_INFO("%s: wrote %lu messages in %u files", name_.c_str(), written_, file_index_ + 1);
 }
 
-bool BagRecorder::init() {
-  std::vector<std::string> topics;
-  int queue_size = 1000000;
-  if (!pnh_.getParam("bag", path_) || path_.empty()) {
-    ROS_FATAL("%s: ~bag (the file to write) is required", name_.c_str());
-    return false;
-  }
-  if (!pnh_.getParam("topics", topics) || topics.empty()) {
-    ROS_FATAL("%s: ~topics (a non-empty list of topic names) is required", name_.c_str());
-    return false;
-  }
-  pnh_.param("queue_size", queue_size, queue_size);
-  if (queue_size < 1) {
-    ROS_FATAL("%s: ~queue_size = %d: must be >= 1", name_.c_str(), queue_size);
-    return false;
-  }
-  // rosbag holds the open chunk in memory, and keeps about 600 bytes of index for every chunk
-  // written until the bag is closed (measured: 2.4 MB for 4100 chunks of 768 kB). Its default
-  // chunk, 768 kB, suits runs of minutes; for a day-long run 32 MB chunks keep the index
-  // growth under 1 MB (the soak: 19 GB of bag, 600 chunks) at the price of 32 MB held.
-  int chunk_kb = 768;
-  pnh_.param("chunk_size_kb", chunk_kb, chunk_kb);
-  if (chunk_kb < 1 || chunk_kb > 1048576) {
-    ROS_FATAL("%s: ~chunk_size_kb = %d: must be in [1, 1048576] (kB)", name_.c_str(), chunk_kb);
-    return false;
-  }
-  bag_.setChunkThreshold(static_cast<uint32_t>(chunk_kb) * 1024u);
+std::string BagRecorder::filePath() const {
+  if (split_bytes_ == 0) return path_;
+  // As rosbag record --split: run.bag -> run_0.bag, run_1.bag, ...
+  const bool dot_bag = path_.size() > 4 && path_.compare(path_.size() - 4, 4, ".bag") == 0;
+  const std::string stem = dot_bag ? path_.substr(0, path_.size() - 4) : path_;
+  return stem + "_" + std::to_string(file_index_) + ".bag";
+}
+
+bool BagRecorder::openFile() {
+  bag_.setChunkThreshold(chunk_bytes_);
   try {
-    bag_.open(path_, rosbag::bagmode::Write);
+    bag_.open(filePath(), rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
-    ROS_FATAL("%s: cannot write %s: %s", name_.c_str(), path_.c_str(), e.what());
+    ROS_FATAL("%s: cannot write %s: %s", name_.c_str(), filePath().c_str(), e.what());
     open_failed_ = true;
     return false;
   }
   open_ = true;
+  file_written_ = 0;
+  return true;
+}
+
+void BagRecorder::closeFile() {
+  if (!open_) return;
+  bag_.close();
+  open_ = false;
+  ROS_INFO("%s: wrote %lu messages to %s", name_.c_str(), file_written_, filePath().c_str());
+}
+
+bool BagRecorder::init() {
+  ParamReader r(pnh_);
+  path_ = r.text("bag", "");
+  if (pnh_.hasParam("bag") && path_.empty()) r.problems().add(pnh_.resolveName("bag"), "''", "must be a file path");
+  if (!pnh_.hasParam("bag")) r.problems().add(pnh_.resolveName("bag"), "(not set)", "is required: the file to write");
+  const std::vector<std::string> topics = r.texts("topics", {}, {});
+  if (!pnh_.hasParam("topics")) {
+    r.problems().add(pnh_.resolveName("topics"), "(not set)", "is required: a non-empty list of topic names");
+  } else if (topics.empty()) {
+    r.problems().add(pnh_.resolveName("topics"), "[]", "must be a non-empty list of topic names");
+  }
+  const int queue_size = r.integer("queue_size", 1000000, 1, 100000000);
+  // rosbag holds the open chunk in memory, and keeps about 2 kB of index (a count for each
+  // connection) for every chunk written until the file is closed: the 24-hour soak's single
+  // 18 GB file of 32 MB chunks grew the recorder by 1.2 MB. Its default chunk, 768 kB, suits
+  // runs of minutes; ~split_size_mb bounds the index of a run of any length.
+  const int chunk_kb = r.integer("chunk_size_kb", 768, 1, 1048576);
+  const int split_mb = r.integer("split_size_mb", 0, 0, 1048576);
+  if (!r.report(name_)) return false;
+  chunk_bytes_ = static_cast<uint32_t>(chunk_kb) * 1024u;
+  split_bytes_ = static_cast<uint64_t>(split_mb) * 1024u * 1024u;
+  if (!openFile()) return false;
   for (const std::string& topic : topics) {
     subs_.push_back(nh_.subscribe<topic_tools::ShapeShifter>(
         topic, static_cast<uint32_t>(queue_size),
         [this, topic, source = TimeSource::kUnknown](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) mutable {
           const auto& msg = event.getConstMessage();
+          if (!open_) return;  // the next part of a split could not be opened (logged)
           bag_.write(topic, arrivalTime(*msg, source), msg, event.getConnectionHeaderPtr());
           ++written_;
+          ++file_written_;
+          if (split_bytes_ > 0 && bag_.getSize() >= split_bytes_) {
+            closeFile();
+            ++file_index_;
+            if (!openFile()) ros::requestShutdown();
+          }
         },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
   }
-  ROS_INFO("%s: recording %zu topics to %s", name_.c_str(), topics.size(), path_.c_str());
+  ROS_INFO("%s: recording %zu topics to %s%s", name_.c_str(), topics.size(), filePath().c_str(),
+           split_bytes_ > 0 ? " (a new file every ~split_size_mb)" : "");
   return true;
 }
 

@@ -13,6 +13,9 @@
 /// As a nodelet of the suite it runs on the stepping thread, so that it keeps pace with any run.
 /// ~chunk_size_kb (768 kB, rosbag's default; [1, 1048576]) trades the chunk held in memory
 /// against the index kept per chunk until the bag closes.
+/// ~split_size_mb (0: one file; [0, 1048576] MB), as `rosbag record --split --size`: once a file
+/// holds that much, it is closed and the next opened, `<bag stem>_0.bag`, `_1.bag`, ... Closing a
+/// file frees its chunk index, so a recording of any length holds bounded memory.
 #pragma once
 
 #include <ros/ros.h>
@@ -43,12 +46,21 @@ class BagRecorder {
   ros::Time ownTime(const topic_tools::ShapeShifter& msg, TimeSource source);
   /// The bag time of a message now arriving (class comment); `source` is kept by each topic's callback.
   ros::Time arrivalTime(const topic_tools::ShapeShifter& msg, TimeSource& source);
+  /// The path of the file now written: ~bag, or with ~split_size_mb its numbered part.
+  std::string filePath() const;
+  /// Opens filePath(); false (logged) if it cannot be written.
+  bool openFile();
+  /// Closes the bag written (logging what it holds).
+  void closeFile();
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, path_;
   rosbag::Bag bag_;
   bool open_ = false, open_failed_ = false;
-  unsigned long written_ = 0;
+  uint32_t chunk_bytes_ = 768u * 1024u;     ///< rosbag's chunk threshold [bytes]
+  uint64_t split_bytes_ = 0;                 ///< a file is closed once this large [bytes]; 0: never
+  unsigned file_index_ = 0;                  ///< the numbered part written (with ~split_size_mb)
+  unsigned long written_ = 0, file_written_ = 0;  ///< messages in all, and in the file written
   ros::Time latest_;                          ///< the bag time given last
   std::vector<uint8_t> buffer_;               ///< a message's bytes, to read its time
   std::vector<ros::Subscriber> subs_;

@@ -201,7 +201,7 @@ std::vector<std::string> ParamReader::texts(const std::string& name,
   }
   std::string shown;
   for (const auto& v : value) {
-    bool ok = false;
+    bool ok = allowed.empty();
     for (const auto& a : allowed) ok = ok || a == v;
     if (!ok) {
       std::string list;

@@ -222,6 +222,36 @@ class BadParams(unittest.TestCase):
               (len(runs), time.time() - t0))
         print("bad-input cases tried: %d" % cases)
 
+    def test_bag_recorder_parameters(self):
+        """The recorder (record:=true): each parameter missing, empty, of the wrong type or out
+        of range exits 2 naming it; a bag that cannot be written exits 1."""
+        runs = [
+            ("bad_rec_0", {}, [("bag", "(not set)", "is required"), ("topics", "(not set)", "is required")]),
+            ("bad_rec_1", {"bag": "", "topics": [], "queue_size": 0, "chunk_size_kb": 0, "split_size_mb": -1},
+             [("bag", "''", "must be a file path"), ("topics", "[]", "must be a non-empty list"),
+              ("queue_size", "0", "must be in [1, 1e+08]"), ("chunk_size_kb", "0", "must be in [1, 1048576]"),
+              ("split_size_mb", "-1", "must be in [0, 1048576]")]),
+            ("bad_rec_2", {"bag": 5, "topics": 5, "queue_size": 2.5, "chunk_size_kb": 1048577, "split_size_mb": "abc"},
+             [("bag", "5", "must be a string"), ("topics", "5", "must be a list of strings"),
+              ("queue_size", "2.5", "must be a whole number"), ("chunk_size_kb", "1048577", "must be in"),
+              ("split_size_mb", "abc", "must be a whole number")]),
+            ("bad_rec_3", {"bag": "/tmp/x.bag", "topics": ["/a", 5], "queue_size": True, "split_size_mb": 1048577},
+             [("topics[1]", "5", "must be a string"), ("queue_size", "true", "must be a whole number"),
+              ("split_size_mb", "1048577", "must be in")]),
+        ]
+        wrong, cases = [], 0
+        for name, params, expected in runs:
+            status, out = self.run_bad("bag_recorder", name, {}, params)
+            wrong += self.missing_lines(name, status, out, [("/%s/%s" % (name, k), v, says) for k, v, says in expected])
+            cases += len(expected)
+        name = "bad_rec_path"
+        status, out = self.run_bad("bag_recorder", name, {}, {"bag": "/nonexistent/folder/run.bag", "topics": ["/a"]})
+        if status != 1 or not any("[FATAL]" in line and "cannot write /nonexistent/folder/run.bag" in line
+                                  for line in out.splitlines()):
+            wrong.append("%s: exited %s, expected 1 with 'cannot write':\n%s" % (name, status, out))
+        self.assertEqual(wrong, [], "\n".join(wrong))
+        print("bag_recorder: bad-parameter cases tried: %d" % (cases + 1))
+
 
 if __name__ == "__main__":
     rospy.init_node("test_bad_params")

@@ -41,6 +41,7 @@ class ParamReader {
   std::string framePrefix(const std::string& name);
   /// \brief A frame name, `prefix` + the parameter: non-empty, without spaces.
   std::string frame(const std::string& name, const std::string& fallback, const std::string& prefix = "");
+  /// \brief A list of strings, each one of `allowed` (any, if `allowed` is empty).
   std::vector<std::string> texts(const std::string& name,
                                  const std::vector<std::string>& fallback,
                                  const std::vector<std::string>& allowed);
