@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cstring>
 #include <sstream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace catamaran_sim {
 namespace ros_glue {
@@ -78,9 +81,12 @@ std::string BagRecorder::filePath() const {
 }
 
 bool BagRecorder::openFile() {
-  bag_.setChunkThreshold(chunk_bytes_);
+  // A new rosbag::Bag for each file: a Bag reused keeps its chunk buffer, and the part of the
+  // last chunk that was in it when the file closed (the soak: 32 MB of buffer grew to 39.7 MB).
+  bag_ = std::make_unique<rosbag::Bag>();
+  bag_->setChunkThreshold(chunk_bytes_);
   try {
-    bag_.open(filePath(), rosbag::bagmode::Write);
+    bag_->open(filePath(), rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
     ROS_FATAL("%s: cannot write %s: %s", name_.c_str(), filePath().c_str(), e.what());
     open_failed_ = true;
@@ -93,7 +99,8 @@ bool BagRecorder::openFile() {
 
 void BagRecorder::closeFile() {
   if (!open_) return;
-  bag_.close();
+  bag_->close();
+  bag_.reset();
   open_ = false;
   ROS_INFO("%s: wrote %lu messages to %s", name_.c_str(), file_written_, filePath().c_str());
 }
@@ -126,11 +133,17 @@ bool BagRecorder::init() {
         [this, topic, source = TimeSource::kUnknown](const ros::MessageEvent<topic_tools::ShapeShifter const>& event) mutable {
           const auto& msg = event.getConstMessage();
           if (!open_) return;  // the next part of a split could not be opened (logged)
-          bag_.write(topic, arrivalTime(*msg, source), msg, event.getConnectionHeaderPtr());
+          bag_->write(topic, arrivalTime(*msg, source), msg, event.getConnectionHeaderPtr());
           ++written_;
           ++file_written_;
-          if (split_bytes_ > 0 && bag_.getSize() >= split_bytes_) {
+          if (split_bytes_ > 0 && bag_->getSize() >= split_bytes_) {
             closeFile();
+#if defined(__GLIBC__)
+            // Closing a file frees what rosbag held for it (its chunk index, the maps of its
+            // connections), but glibc keeps freed memory in the thread's arena: the soak's
+            // suite kept 3 MB more after each close until this gave it back.
+            malloc_trim(0);
+#endif
             ++file_index_;
             if (!openFile()) ros::requestShutdown();
           }

@@ -23,6 +23,7 @@
 
 #include <topic_tools/shape_shifter.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ class BagRecorder {
 
   ros::NodeHandle nh_, pnh_;
   std::string name_, path_;
-  rosbag::Bag bag_;
+  std::unique_ptr<rosbag::Bag> bag_;        ///< the file written (a new Bag for each)
   bool open_ = false, open_failed_ = false;
   uint32_t chunk_bytes_ = 768u * 1024u;     ///< rosbag's chunk threshold [bytes]
   uint64_t split_bytes_ = 0;                 ///< a file is closed once this large [bytes]; 0: never
