@@ -62,12 +62,12 @@ def main():
     ap.add_argument("--nodelets", action="store_true")
     ap.add_argument("--exchange", type=float, default=0.05, help="lockstep exchange_period [s]")
     ap.add_argument("--bag", default="/tmp/catamaran_soak.bag")
-    # rosbag keeps, for every chunk written, its entry in the bag's chunk list until the bag
-    # closes. Measured (BENCHMARKS.md): 32 MB chunks grew the suite steadily by 1.2 MB over the
-    # day; 64 MB chunks by a 7.3 MB step in the first minutes, then not at all.
-    ap.add_argument("--chunk-kb", type=int, default=32768, help="the recorder's ~chunk_size_kb")
-    # ... so the bag is split into files of 2 GB (64 chunks each): closing each frees its list.
-    ap.add_argument("--split-mb", type=int, default=2048, help="the recorder's ~split_size_mb (0: one file)")
+    # rosbag keeps, for every chunk written, ~2 kB in the file's chunk list until the file
+    # closes, and the index of the open chunk (~64 bytes a message). Measured (BENCHMARKS.md):
+    # one file of 32 MB chunks grew the suite steadily by 1.2 MB over the day; files of 512 MB
+    # in 4 MB chunks (128 chunks each) hold both small, and each closed file frees its share.
+    ap.add_argument("--chunk-kb", type=int, default=4096, help="the recorder's ~chunk_size_kb")
+    ap.add_argument("--split-mb", type=int, default=512, help="the recorder's ~split_size_mb (0: one file)")
     a = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     duration = a.hours * 3600.0

@@ -126,6 +126,14 @@ bool BagRecorder::init() {
   if (!r.report(name_)) return false;
   chunk_bytes_ = static_cast<uint32_t>(chunk_kb) * 1024u;
   split_bytes_ = static_cast<uint64_t>(split_mb) * 1024u * 1024u;
+#if defined(__GLIBC__)
+  // rosbag keeps the open chunk in a buffer that doubles as it fills; a new Bag for each file
+  // frees it. glibc would then raise its mmap threshold to that size (up to 32 MB), and put the
+  // next buffers in the thread's arena, where they fragment it: with 4 MB chunks the suite
+  // swung between 30 and 41 MB. A fixed threshold (for the whole process) keeps every
+  // buffer of 256 kB or more in a mapping of its own, returned whole when freed.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+#endif
   if (!openFile()) return false;
   for (const std::string& topic : topics) {
     subs_.push_back(nh_.subscribe<topic_tools::ShapeShifter>(
