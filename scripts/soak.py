@@ -88,7 +88,7 @@ def main():
     wall0 = time.monotonic()
     with open(log_path, "w") as log:
         launch = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
-        baseline, last, samples = None, {}, 0
+        baseline, last, samples, history = None, {}, 0, []
         while launch.poll() is None:
             time.sleep(5.0)
             now = rss_by_process()
@@ -97,8 +97,9 @@ def main():
             samples += 1
             if baseline is None and time.monotonic() - wall0 >= 60.0:
                 baseline = dict(now)
-            if len(now) >= len(last) or not last:
-                last = now
+            # Each process's latest sample (a process gone, the run ending, keeps its last one).
+            last.update(now)
+            history.append((time.monotonic() - wall0, now))
             if samples % 60 == 0:
                 print("soak: %.0f s wall, RSS kB %s" % (time.monotonic() - wall0, now), flush=True)
     wall = time.monotonic() - wall0
@@ -116,6 +117,17 @@ def main():
             failures.append("steps x step = %.6f s, simulated %s s, duration %.0f s" % (int(steps) * 0.01, simulated, duration))
     growth = {k: last.get(k, v) - v for k, v in (baseline or {}).items()}
     print("soak: resident memory one minute in %s; at the end %s; growth kB %s" % (baseline, last, growth))
+    # The recorder's chunk buffer fills and is freed with each file, so single samples swing by
+    # a few hundred kB: the means over the second wall minute and over the last one, for comparison.
+    end = history[-1][0] if history else 0.0
+    for k in sorted(baseline or {}):
+        first = [n[k] for t, n in history if 60.0 <= t < 120.0 and k in n]
+        final = [n[k] for t, n in history if t >= end - 60.0 and k in n]
+        if first and final:
+            print("soak: %s mean RSS %.0f kB in the second minute, %.0f kB in the last; range after the first "
+                  "minute %d-%d kB" % (k, sum(first) / len(first), sum(final) / len(final),
+                                      min(n[k] for t, n in history if t >= 60.0 and k in n),
+                                      max(n[k] for t, n in history if t >= 60.0 and k in n)))
     if baseline is None:
         failures.append("the run ended within a minute: no memory baseline")
     for k, g in growth.items():
