@@ -23,7 +23,7 @@
   <arg name="rviz" default="false" doc="start rviz with config/rviz/catamaran.rviz"/>
   <arg name="record" default="false" doc="record the namespace's topics, tf and /clock to `bag`"/>
   <arg name="bag" default="$(optenv HOME /tmp)/catamaran_sim.bag" doc="bag file written when record:=true"/>
-  <arg name="record_chunk_kb" default="768" doc="bag chunk size [kB], [1, 1048576]: the recorder holds one chunk in memory, and keeps about 2 kB of index per chunk written until the file closes (the 24-hour soak uses 32768, split at 2048 MB)"/>
+  <arg name="record_chunk_kb" default="768" doc="bag chunk size [kB], [1, 1048576]: the recorder holds one chunk in memory, and keeps about 2 kB of index per chunk written until the file closes (the 24-hour soak uses 4096, split at 512 MB)"/>
   <arg name="record_split_mb" default="0" doc="with record:=true, a new bag file once the last holds this many MB, [0, 1048576]; 0: one file. As rosbag record --split: bag run.bag is written as run_0.bag, run_1.bag, ...; closing a file frees its chunk index, so the recorder's memory stays flat however long the run"/>
   <arg name="step" default="0.01" doc="integration step [s]"/>
   <arg name="nodelets" default="false" doc="true: the nodes run as nodelets of one process (zero-copy messages)"/>
