@@ -124,7 +124,13 @@ def main():
         time.sleep(0.05)
     rospy.ServiceProxy(service, SetBool)(False)
     rospy.loginfo("record_run: recording %d topics to %s; simulation started", len(topics), bag)
-    rospy.spin()
+    # The recorder ending on its own (a later file of a split could not be opened) ends the run:
+    # this node is required. A recorder stopped by SIGINT with the launch exits 0.
+    while not rospy.is_shutdown():
+        if not manager and proc.poll() is not None and proc.returncode != 0:
+            rospy.logfatal("record_run: bag_recorder exited with code %d during the run: ending it", proc.returncode)
+            raise SystemExit(1)
+        time.sleep(0.2)
     stop()
 
 

@@ -10,5 +10,5 @@ int main(int argc, char** argv) {
   catamaran_sim::ros_glue::BagRecorder recorder(nh, pnh);
   if (!recorder.init()) return recorder.failureCode();
   ros::spin();
-  return 0;
+  return recorder.failedDuringRun() ? 1 : 0;
 }

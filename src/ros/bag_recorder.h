@@ -38,6 +38,8 @@ class BagRecorder {
   bool init();
   /// \brief Process exit code after a failed init(): 1 if the bag could not be opened, else 2.
   int failureCode() const { return open_failed_ ? 1 : 2; }
+  /// \brief True once a later file of a split could not be opened (the recorder then stops).
+  bool failedDuringRun() const { return open_failed_ && !subs_.empty(); }
 
  private:
   enum class TimeSource { kUnknown, kHeader, kClock, kArrival };
