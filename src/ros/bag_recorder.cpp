@@ -82,7 +82,7 @@ std::string BagRecorder::filePath() const {
 
 bool BagRecorder::openFile() {
   // A new rosbag::Bag for each file: a Bag reused keeps its chunk buffer, and the part of the
-  // last chunk that was in it when the file closed (the soak: 32 MB of buffer grew to 39.7 MB).
+  // last chunk that was in it when the file closed (a 6-hour soak: the 32.8 MB touched grew to 39.4 MB).
   bag_ = std::make_unique<rosbag::Bag>();
   bag_->setChunkThreshold(chunk_bytes_);
   try {
@@ -148,8 +148,8 @@ bool BagRecorder::init() {
             closeFile();
 #if defined(__GLIBC__)
             // Closing a file frees what rosbag held for it (its chunk index, the maps of its
-            // connections), but glibc keeps freed memory in the thread's arena: the soak's
-            // suite kept 3 MB more after each close until this gave it back.
+            // connections), but glibc keeps freed memory in the thread's arena: at a close in
+            // a 6-hour soak this gave 3.2 MB of it back.
             malloc_trim(0);
 #endif
             ++file_index_;
