@@ -121,13 +121,13 @@ def main():
     # a few hundred kB: the means over the second wall minute and over the last one, for comparison.
     end = history[-1][0] if history else 0.0
     for k in sorted(baseline or {}):
-        first = [n[k] for t, n in history if 60.0 <= t < 120.0 and k in n]
-        final = [n[k] for t, n in history if t >= end - 60.0 and k in n]
+        after = [(t, n[k]) for t, n in history if t >= 60.0 and k in n]
+        first = [v for t, v in after if t < 120.0]
+        final = [v for t, v in after if t >= end - 60.0]
         if first and final:
             print("soak: %s mean RSS %.0f kB in the second minute, %.0f kB in the last; range after the first "
                   "minute %d-%d kB" % (k, sum(first) / len(first), sum(final) / len(final),
-                                      min(n[k] for t, n in history if t >= 60.0 and k in n),
-                                      max(n[k] for t, n in history if t >= 60.0 and k in n)))
+                                      min(v for _, v in after), max(v for _, v in after)))
     if baseline is None:
         failures.append("the run ended within a minute: no memory baseline")
     for k, g in growth.items():
@@ -136,10 +136,15 @@ def main():
     n = int(round(duration / a.exchange)) + 1
     files = bag_files(a.bag, a.split_mb)
     counts = {}
-    for path in files:
+    period_ns = int(round(a.exchange * 1e9))
+    k, bad = 0, 0  # odometry stamps read, and those off k x exchange_period
+    for path in files:  # each file opened once: its counts, then its odometry in order
         with rosbag.Bag(path) as bag:
             for t, i in bag.get_type_and_topic_info().topics.items():
                 counts[t] = counts.get(t, 0) + i.message_count
+            for _, m, _ in bag.read_messages(topics=["/catamaran/odom"]):
+                bad += m.header.stamp.to_nsec() != k * period_ns
+                k += 1
     print("soak: %d bag files, %.2f GB" % (len(files), sum(os.path.getsize(f) for f in files) / 1e9))
     clocks = re.findall(r"dynamics_node: done: .*/clock messages (\d+)", text)
     expected = [(t, n) for t in PER_EXCHANGE + ("/catamaran/forces",)]
@@ -148,13 +153,6 @@ def main():
         print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), want))
         if counts.get(t, 0) != want:
             failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), want))
-    period_ns = int(round(a.exchange * 1e9))
-    k, bad = 0, 0
-    for path in files:
-        with rosbag.Bag(path) as bag:
-            for _, m, _ in bag.read_messages(topics=["/catamaran/odom"]):
-                bad += m.header.stamp.to_nsec() != k * period_ns
-                k += 1
     print("soak: %d odometry stamps, %d not at k x %.3f s; %d messages in all"
           % (k, bad, a.exchange, sum(counts.values())))
     if bad:

@@ -107,13 +107,19 @@ void BagRecorder::closeFile() {
 
 bool BagRecorder::init() {
   ParamReader r(pnh_);
+  // Required and non-empty; a value of the wrong type is reported by the reader alone.
+  size_t known = r.problems().list().size();
   path_ = r.text("bag", "");
-  if (pnh_.hasParam("bag") && path_.empty()) r.problems().add(pnh_.resolveName("bag"), "''", "must be a file path");
-  if (!pnh_.hasParam("bag")) r.problems().add(pnh_.resolveName("bag"), "(not set)", "is required: the file to write");
+  if (!pnh_.hasParam("bag")) {
+    r.problems().add(pnh_.resolveName("bag"), "(not set)", "is required: the file to write");
+  } else if (path_.empty() && r.problems().list().size() == known) {
+    r.problems().add(pnh_.resolveName("bag"), "''", "must be a file path");
+  }
+  known = r.problems().list().size();
   const std::vector<std::string> topics = r.texts("topics", {}, {});
   if (!pnh_.hasParam("topics")) {
     r.problems().add(pnh_.resolveName("topics"), "(not set)", "is required: a non-empty list of topic names");
-  } else if (topics.empty()) {
+  } else if (topics.empty() && r.problems().list().size() == known) {
     r.problems().add(pnh_.resolveName("topics"), "[]", "must be a non-empty list of topic names");
   }
   const int queue_size = r.integer("queue_size", 1000000, 1, 100000000);
