@@ -3,10 +3,13 @@
 // count, median, 99th percentile and largest absolute deviation [ms]. A compiled subscriber on
 // its own callback thread, so that what is measured is the publisher's timing and the
 // transport, not a Python interpreter's (it replaces the Python probe of 2026-12-17).
-//   usage: odom_period_probe [--topic T] [--seconds S] [--skip S] [--dump CSV]   (a master must
-//   be running); --dump writes each message's wall arrival and stamp [s].
+//   usage: odom_period_probe [--topic T] [--seconds S] [--skip S] [--dump CSV] [--fifo P]   (a
+//   master must be running); --dump writes each message's wall arrival and stamp [s]; --fifo runs
+//   the probe's threads under SCHED_FIFO at priority P (1-99), so that the probe's own wake-ups,
+//   which on a busy machine come milliseconds late at the normal policy, are not what is measured.
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
@@ -30,19 +33,29 @@ double monotonicSeconds() {
 int main(int argc, char** argv) {
   std::string topic = "/catamaran/odom", dump;
   double seconds = 60.0, skip = 5.0;  // wall [s]
+  int fifo = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--topic")) topic = argv[i + 1];
     else if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--skip")) skip = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--dump")) dump = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--fifo")) fifo = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "odom_period_probe: unknown option %s\n", argv[i]);
       return 2;
     }
   }
-  if (!(seconds > 0.0) || !(skip >= 0.0)) {
-    std::fprintf(stderr, "odom_period_probe: --seconds must be > 0 and --skip >= 0\n");
+  if (!(seconds > 0.0) || !(skip >= 0.0) || fifo < 0 || fifo > 99) {
+    std::fprintf(stderr, "odom_period_probe: --seconds must be > 0, --skip >= 0 and --fifo in 0..99\n");
     return 2;
+  }
+  if (fifo > 0) {  // before ros::init: roscpp's threads inherit the policy
+    sched_param p{};
+    p.sched_priority = fifo;
+    if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+      std::perror("odom_period_probe: --fifo: sched_setscheduler");
+      return 2;
+    }
   }
   ros::init(argc, argv, "odom_period_probe", ros::init_options::AnonymousName | ros::init_options::NoSigintHandler);
   ros::NodeHandle nh;
@@ -90,7 +103,7 @@ int main(int argc, char** argv) {
   std::sort(dev.begin(), dev.end());
   const auto pick = [&](double q) { return dev[std::min(dev.size() - 1, static_cast<size_t>(q * dev.size()))]; };
   const double period = (got.back().second - got.front().second) / (got.size() - 1) * 1e3;
-  std::printf("  %zu periods (stamp period %.2f ms), C++ subscriber: deviation median %.3f ms, p99 %.3f ms, max %.3f ms\n",
-              dev.size(), period, pick(0.5), pick(0.99), dev.back());
+  std::printf("  %zu periods (stamp period %.2f ms), C++ subscriber%s: deviation median %.3f ms, p99 %.3f ms, max %.3f ms\n",
+              dev.size(), period, fifo ? " (SCHED_FIFO)" : "", pick(0.5), pick(0.99), dev.back());
   return 0;
 }

@@ -48,6 +48,7 @@
   <arg name="nodelet_single_thread" default="true" doc="every nodelet's callbacks on the stepping thread (false: on the worker threads)"/>
   <arg name="exchange_period" default="0.0" doc="lockstep: state out and wrenches back every this [s]; 0 = every step"/>
   <arg name="cpu_wake_latency_us" default="-1" doc="dynamics_node's PM QoS request on CPU wake-up latency [us]; -1 = none"/>
+  <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority (1-99) of dynamics_node's stepping thread in a paced run; 0 = the normal policy"/>
   <arg name="clock_max_rate" default="200" doc="owns_clock: at most this many /clock messages per wall second [Hz]; 0 = every step or exchange"/>
   <!-- With a longer exchange the state (odometry) comes at 1 / exchange_period: the sensors
        sample it at that rate at most. -->
@@ -72,6 +73,7 @@
       <param if="$(arg exchanging)" name="exchange_period" value="$(arg exchange_period)"/>
       <param name="cpu_wake_latency_us" type="int" value="$(arg cpu_wake_latency_us)"/>
       <param name="clock_max_rate" type="double" value="$(arg clock_max_rate)"/>
+      <param name="realtime_priority" type="int" value="$(arg realtime_priority)"/>
     </group>
 
     <param name="robot_description"

@@ -7,14 +7,20 @@
 #     and, as processes, the same with cpu_wake_latency_us:=0 (the dynamics node holds a PM QoS
 #     request that keeps the CPUs awake: src/ros/cpu_wake_latency.h);
 #  2. in real time at 100 Hz (no lockstep), the odometry period seen by a C++ subscriber
-#     (bench/odom_period_probe.cpp): its deviation from 10 ms, median, 99th percentile and max.
-#   usage: [RUNS=3] [SIM_SECONDS=600] [JITTER_SECONDS=60] scripts/benchmark_suite.sh  (after setup.sh)
+#     (bench/odom_period_probe.cpp): its deviation from 10 ms, median, 99th percentile and max;
+#     at the normal policy, and with realtime_priority:=50 (the dynamics node's stepping and
+#     poll threads at SCHED_FIFO 50) and the probe at SCHED_FIFO 50 too (--fifo 50), so that the
+#     probe's own wake-ups are not what is measured; and the dynamics node's own figure, how
+#     late its published steps came (its "pacing:" line).
+#   usage: [RUNS=3] [SIM_SECONDS=600] [JITTER_SECONDS=60] [JITTER_RUNS=2] [LOCKSTEP=0]
+#          scripts/benchmark_suite.sh  (after setup.sh; LOCKSTEP=0 runs part 2 only)
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs="${RUNS:-3}"
 sim_seconds="${SIM_SECONDS:-600}"
 jitter_seconds="${JITTER_SECONDS:-60}"
+jitter_runs="${JITTER_RUNS:-2}"
 export ROS_HOSTNAME=127.0.0.1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
 unset ROS_IP
 set +u; source "$here/_build/devel/setup.bash"; set -u
@@ -53,25 +59,34 @@ run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s], $3 cpu_wake_l
   rm -rf "$ROS_HOME"
 }
 
-for nodelets in false true; do
+[ "${LOCKSTEP:-1}" = 0 ] || for nodelets in false true; do
   for exchange in 0 0.05; do
     echo "== full suite in lockstep as fast as possible, nodelets $nodelets, exchange_period $exchange s (0 = every 0.01 s step), $sim_seconds s"
     for _ in $(seq "$runs"); do run_suite "$nodelets" "$exchange"; done
   done
 done
-for exchange in 0 0.05; do
+[ "${LOCKSTEP:-1}" = 0 ] || for exchange in 0 0.05; do
   echo "== the same as processes, exchange_period $exchange s, with cpu_wake_latency_us:=0"
   for _ in $(seq "$runs"); do run_suite false "$exchange" 0; done
 done
 
-for nodelets in false true; do
-  echo "== real time at 100 Hz, nodelets $nodelets: odometry period deviation over $jitter_seconds s"
-  port=$((20000 + RANDOM % 20000))
+jitter_run() {  # $1 nodelets (true|false), $2 SCHED_FIFO priority of the dynamics node and the probe (0 = none)
+  local port=$((20000 + RANDOM % 20000)) fifo=()
+  [ "$2" -gt 0 ] && fifo=(--fifo "$2")
   export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$(mktemp -d)"
   roslaunch -p "$port" catamaran_sim simulation.launch autopilot:=true environment_file:="$breeze" \
-    nodelets:="$nodelets" >"$ROS_HOME/launch.log" 2>&1 &
-  launch=$!
-  "$probe" --seconds "$jitter_seconds" --skip 5 2>/dev/null | grep periods
+    nodelets:="$1" realtime_priority:="$2" >"$ROS_HOME/launch.log" 2>&1 &
+  local launch=$!
+  "$probe" --seconds "$jitter_seconds" --skip 5 "${fifo[@]}" 2>/dev/null | grep periods | tr -d '\n'
   kill -INT $launch; wait $launch || true
+  # The dynamics node's own figure, from its "done" line (on the screen as a nodelet, in its log as a process).
+  echo "; dynamics node: $(grep -rhoa 'pacing: .*' "$ROS_HOME" | sed 's/\x1b\[[0-9;]*m//g' | head -1)"
   rm -rf "$ROS_HOME"
+}
+
+for nodelets in false true; do
+  for priority in 0 50; do
+    echo "== real time at 100 Hz, nodelets $nodelets, realtime_priority $priority: odometry period deviation over $jitter_seconds s"
+    for _ in $(seq "$jitter_runs"); do jitter_run "$nodelets" "$priority"; done
+  done
 done

@@ -55,6 +55,9 @@ target_link_libraries(test_input_checks catamaran_ros gtest_main)
 # The PM QoS request of dynamics_node's ~cpu_wake_latency_us.
 catkin_add_gtest(test_cpu_wake_latency unit/test_cpu_wake_latency.cpp)
 target_link_libraries(test_cpu_wake_latency catamaran_ros gtest_main)
+# dynamics_node's ~realtime_priority (SCHED_FIFO for its threads) and its pacing statistics.
+catkin_add_gtest(test_realtime_priority unit/test_realtime_priority.cpp)
+target_link_libraries(test_realtime_priority catamaran_ros gtest_main)
 
 # rostests (each starts its own master; run one at a time, see scripts/test.sh).
 find_package(rostest REQUIRED)

@@ -37,6 +37,9 @@ bool DynamicsNode::readParams() {
   // PM QoS request on the CPUs' wake-up latency while the node runs (cpu_wake_latency.h);
   // -1 (default) leaves the machine alone.
   cpu_wake_latency_us_ = r.integer("cpu_wake_latency_us", -1, -1, 1000000);
+  // SCHED_FIFO priority of the stepping thread (realtime_priority.h); 0 (default) = the normal
+  // policy. Only for paced runs: as fast as possible, a real-time thread would hold a CPU.
+  realtime_priority_ = r.integer("realtime_priority", 0, 0, kMaxRealtimePriority);
   paused_ = r.boolean("start_paused", false);
   const std::vector<std::string> names = {"actuator_wrench", "disturbance_wrench", "current"};
   const auto required = r.texts("lockstep_inputs", {}, names);
@@ -89,6 +92,10 @@ bool DynamicsNode::readParams() {
                              "exchange_period / step must be a whole number of steps >= 1");
   }
   forces_every_ = everyOf("forces_rate", forces_rate);
+  if (realtime_priority_ > 0 && !(rtf_ > 0.0))
+    r.problems().add(pnh_.resolveName("realtime_priority"), std::to_string(realtime_priority_),
+                     "applies to paced runs only (real_time_factor > 0); as fast as possible (0), a "
+                     "real-time thread would hold a CPU from every other process");
   for (HeldInput* in : inputs_)
     for (const auto& n : required) in->required_in_lockstep |= (n == in->name);
 
@@ -376,11 +383,24 @@ void DynamicsNode::waitUntilDue() {
   }
   if (rtf_ <= 0.0) return;
   const ros::WallTime due = anchor_wall_ + ros::WallDuration((k_ - anchor_k_) * step_ / rtf_);
-  for (ros::WallTime now = ros::WallTime::now(); now < due && running(); now = ros::WallTime::now())
-    queue_->callAvailable(due - now);
+  ros::WallTime now = ros::WallTime::now();
+  for (; now < due && running(); now = ros::WallTime::now()) queue_->callAvailable(due - now);
+  if (k_ % publish_every_ == 0) pacing_.add((now - due).toSec());  // a step that publishes
 }
 
 int DynamicsNode::run() {
+  // This is the stepping thread (the process's main thread, or the nodelet's own).
+  std::string why;
+  if (realtime_priority_ > 0 && !setThreadRealtimePriority(realtime_priority_, &why))
+    ROS_WARN("%s: ~realtime_priority = %d: cannot have it (%s); stepping at the normal policy, whose "
+             "wake-ups may come milliseconds late on a busy machine",
+             name_.c_str(), realtime_priority_, why.c_str());
+  scheduling_ = threadSchedulingPolicy();
+  if (realtime_priority_ > 0 && scheduling_ != "SCHED_OTHER") {
+    ROS_INFO("%s: stepping thread at %s, and roscpp's poll thread (~realtime_priority)", name_.c_str(),
+             scheduling_.c_str());
+    poll_priority_.request(realtime_priority_);  // the poll thread writes every message to other processes
+  }
   anchor_wall_ = stats_wall_ = ros::WallTime::now();
   const ros::WallTime start = anchor_wall_;
   const uint64_t end_k = duration_ > 0 ? static_cast<uint64_t>(std::llround(duration_ / step_)) : 0;
@@ -434,9 +454,9 @@ int DynamicsNode::run() {
     std::fclose(f);
   }
   ROS_INFO("%s: done: %lu steps (%.3f s simulated) in %.3f s wall: %.0f steps/s, real-time factor %.1f, "
-           "resident memory %ld kB, /clock messages %lu",
+           "resident memory %ld kB, /clock messages %lu%s",
            name_.c_str(), static_cast<unsigned long>(k_), simTime().toSec(), wall, k_ / wall,
-           simTime().toSec() / wall, rss_kb, static_cast<unsigned long>(clock_sent_));
+           simTime().toSec() / wall, rss_kb, static_cast<unsigned long>(clock_sent_), pacingSummary().c_str());
   publishDiagnostics(true);
   return failed_ ? 3 : 0;
 }

@@ -25,6 +25,8 @@
 #include "catamaran_sim/model/integrator.h"
 #include "catamaran_sim/model/vessel_model.h"
 #include "cpu_wake_latency.h"
+#include "lateness_histogram.h"
+#include "realtime_priority.h"
 
 namespace catamaran_sim {
 namespace ros_glue {
@@ -95,6 +97,9 @@ class DynamicsNode {
   void publishState();
   void publishForces(const model::HullForces& f, const ros::Time& stamp);
   void publishDiagnostics(bool force = false);
+  /// \brief ", pacing: ..." (the stepping thread's policy and the lateness quantiles of the
+  /// published steps) for a paced run; empty as fast as possible or when following /clock.
+  std::string pacingSummary() const;
   bool running() const { return ros::ok() && !stop_; }
   ros::Time simTime() const { return ros::Time().fromNSec(k_ * step_ns_); }
   Eigen::Quaterniond attitudeNedFrd() const;
@@ -113,6 +118,9 @@ class DynamicsNode {
   double lockstep_timeout_ = 1.0;   ///< [s] wall
   int cpu_wake_latency_us_ = -1;    ///< PM QoS request [us]; -1 = none
   CpuWakeLatency cpu_wake_;
+  int realtime_priority_ = 0;       ///< SCHED_FIFO priority of the stepping thread; 0 = normal policy
+  std::string scheduling_;          ///< the stepping thread's policy, as it runs ("SCHED_FIFO 50")
+  PollThreadPriority poll_priority_;  ///< roscpp's poll thread (it writes to other processes)
   bool publish_clock_ = true;
   double clock_min_interval_ = 0.0; ///< [s] wall between /clock messages (1 / ~clock_max_rate; 0 = none)
   int publish_every_ = 1;           ///< odom/tf/accel every N steps (lockstep: every exchange)
@@ -148,6 +156,7 @@ class DynamicsNode {
   ros::WallTime stats_wall_;
   uint64_t stats_k_ = 0;
   double achieved_rate_ = 0.0, achieved_rtf_ = 0.0;
+  LatenessHistogram pacing_;        ///< paced runs: how late each step's wake-up came [s]
   ros::WallTime last_warn_wall_;
   ros::WallTime last_outage_warn_wall_;  ///< lockstep outage warnings, throttled in wall time
   model::CapsizeDetector capsize_;

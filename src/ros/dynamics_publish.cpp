@@ -5,6 +5,8 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 
+#include <cstdio>
+
 #include "catamaran_sim/model/kinematics.h"
 #include "catamaran_sim/ros/frame_conversions.h"
 #include "catamaran_sim/ros/msg_conversions.h"
@@ -141,6 +143,17 @@ void DynamicsNode::publishForces(const model::HullForces& f, const ros::Time& st
   }
 }
 
+std::string DynamicsNode::pacingSummary() const {
+  if (!publish_clock_ || !(rtf_ > 0.0) || pacing_.count() == 0) return "";
+  char text[400];
+  const std::string poll = poll_priority_.state();
+  std::snprintf(text, sizeof text, ", pacing: stepping thread %s%s%s, published steps late by median %.3f ms, "
+                "99th percentile %.3f ms, max %.3f ms", scheduling_.c_str(), poll.empty() ? "" : ", poll thread ",
+                poll.c_str(), pacing_.quantile(0.5) * 1e3,
+                pacing_.quantile(0.99) * 1e3, pacing_.max() * 1e3);
+  return text;
+}
+
 void DynamicsNode::publishDiagnostics(bool force) {
   const ros::WallTime now = ros::WallTime::now();
   const double dt = (now - stats_wall_).toSec();
@@ -184,6 +197,12 @@ void DynamicsNode::publishDiagnostics(bool force) {
   addValue(s, "clock messages", std::to_string(clock_sent_));
   addValue(s, "real-time factor", std::to_string(achieved_rtf_));
   addValue(s, "paused", paused_ ? "true" : "false");
+  addValue(s, "stepping thread", scheduling_.empty() ? "not started" : scheduling_);
+  if (realtime_priority_ > 0) addValue(s, "poll thread", poll_priority_.state().empty() ? "not yet" : poll_priority_.state());
+  if (publish_clock_ && rtf_ > 0.0) {  // how late the published steps' wake-ups came (paced runs)
+    addValue(s, "pacing lateness p99 [ms]", std::to_string(pacing_.quantile(0.99) * 1e3));
+    addValue(s, "pacing lateness max [ms]", std::to_string(pacing_.max() * 1e3));
+  }
   for (const HeldInput* in : inputs_) {
     addValue(s, in->name + " rejected", std::to_string(in->rejected));
     addValue(s, in->name + " lockstep timeouts", std::to_string(in->timeouts));
