@@ -104,6 +104,7 @@ add_library(catamaran_ros STATIC
   src/ros/dynamics_publish.cpp
   src/ros/cpu_wake_latency.cpp
   src/ros/realtime_priority.cpp
+  src/ros/inline_callback_queue.cpp
   src/ros/actuator_node.cpp
   src/ros/actuator_publish.cpp
   src/ros/environment_node.cpp

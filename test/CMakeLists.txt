@@ -58,6 +58,9 @@ target_link_libraries(test_cpu_wake_latency catamaran_ros gtest_main)
 # dynamics_node's ~realtime_priority (SCHED_FIFO for its threads) and its pacing statistics.
 catkin_add_gtest(test_realtime_priority unit/test_realtime_priority.cpp)
 target_link_libraries(test_realtime_priority catamaran_ros gtest_main)
+# The callback queue of the nodes as processes: message callbacks on the receiving thread.
+catkin_add_gtest(test_inline_callback_queue unit/test_inline_callback_queue.cpp)
+target_link_libraries(test_inline_callback_queue catamaran_ros gtest_main)
 
 # rostests (each starts its own master; run one at a time, see scripts/test.sh).
 find_package(rostest REQUIRED)

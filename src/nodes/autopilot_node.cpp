@@ -2,10 +2,15 @@
 #include <ros/ros.h>
 
 #include "../ros/autopilot_node.h"
+#include "../ros/inline_callback_queue.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "autopilot_node");
+  // Message callbacks on roscpp's poll thread, the rest on the global queue (inline_callback_queue.h).
+  catamaran_sim::ros_glue::InlineCallbackQueue queue(ros::getGlobalCallbackQueue());
   ros::NodeHandle nh, pnh("~");
+  nh.setCallbackQueue(&queue);
+  pnh.setCallbackQueue(&queue);
   catamaran_sim::ros_glue::AutopilotNode node(nh, pnh);
   if (!node.init()) return 2;  // every problem was logged with ROS_FATAL
   return node.run();
