@@ -4,7 +4,12 @@ lockstep as fast as possible with every node (dynamics, actuator, environment in
 breeze with waves, sensors, the example autopilot) and a bag recording (record:=true).
 Checks, and exits non-zero if one fails:
   - resident memory: every process's VmRSS, sampled every 5 wall seconds, grows by at most
-    1 MB (1024 kB) from its value one wall minute into the run to the end;
+    1 MB (1024 kB) after the first wall minute, by two measures: the mean over the last wall
+    minute against the mean over the second, and the least-squares trend of every sample after
+    the first minute (its slope times that span). Single samples are printed too, but not
+    judged: the recorder's buffers (its queue, the open chunk, each file's chunk list) make a
+    sample swing by up to 2 MB about the trend, so the difference of two samples measures when
+    they were taken more than growth;
   - the bag holds every message: per topic answered at each exchange (odom, accel,
     actuator_wrench, actuator_state, disturbance_wrench, current, wind, waves) exactly
     duration / exchange + 1, forces at 20 Hz; /clock (at most ~clock_max_rate per wall
@@ -29,6 +34,16 @@ NAMES = ("dynamics_node", "actuator_node", "environment_nod", "sensor_node", "au
 PER_EXCHANGE = ("/catamaran/odom", "/catamaran/accel", "/catamaran/actuator_wrench",
                 "/catamaran/actuator_state", "/catamaran/disturbance_wrench", "/catamaran/current",
                 "/catamaran/wind", "/catamaran/waves")
+
+
+def trend_growth(samples):
+    """The least-squares line through (t [s], kB) samples: its rise over their span [kB]."""
+    n = len(samples)
+    mt = sum(t for t, _ in samples) / n
+    mv = sum(v for _, v in samples) / n
+    stt = sum((t - mt) ** 2 for t, _ in samples)
+    slope = sum((t - mt) * (v - mv) for t, v in samples) / stt if stt > 0 else 0.0
+    return slope * (samples[-1][0] - samples[0][0])
 
 
 def rss_by_process():
@@ -115,24 +130,28 @@ def main():
               % (steps, simulated, node_wall, rtf, wall))
         if abs(int(steps) * 0.01 - duration) > 1e-6 or abs(float(simulated) - duration) > 1e-3:
             failures.append("steps x step = %.6f s, simulated %s s, duration %.0f s" % (int(steps) * 0.01, simulated, duration))
-    growth = {k: last.get(k, v) - v for k, v in (baseline or {}).items()}
-    print("soak: resident memory one minute in %s; at the end %s; growth kB %s" % (baseline, last, growth))
-    # The recorder's chunk buffer fills and is freed with each file, so single samples swing by
-    # a few hundred kB: the means over the second wall minute and over the last one, for comparison.
+    single = {k: last.get(k, v) - v for k, v in (baseline or {}).items()}
+    print("soak: resident memory one minute in %s; at the end %s; single samples' difference kB %s (not judged)"
+          % (baseline, last, single))
     end = history[-1][0] if history else 0.0
     for k in sorted(baseline or {}):
         after = [(t, n[k]) for t, n in history if t >= 60.0 and k in n]
         first = [v for t, v in after if t < 120.0]
         final = [v for t, v in after if t >= end - 60.0]
-        if first and final:
-            print("soak: %s mean RSS %.0f kB in the second minute, %.0f kB in the last; range after the first "
-                  "minute %d-%d kB" % (k, sum(first) / len(first), sum(final) / len(final),
-                                      min(v for _, v in after), max(v for _, v in after)))
+        if not first or not final or len(after) < 3:
+            failures.append("%s: too few samples after the first minute to judge its memory" % k)
+            continue
+        means = sum(final) / len(final) - sum(first) / len(first)
+        trend = trend_growth(after)
+        print("soak: %s RSS after the first minute: mean %.0f kB in the second minute, %.0f kB in the last "
+              "(growth %+.0f kB); trend %+.0f kB over %.0f s; range %d-%d kB"
+              % (k, sum(first) / len(first), sum(final) / len(final), means, trend, after[-1][0] - after[0][0],
+                 min(v for _, v in after), max(v for _, v in after)))
+        for what, g in (("between the minute means", means), ("by its trend", trend)):
+            if g > 1024:
+                failures.append("%s grew by %.0f kB %s" % (k, g, what))
     if baseline is None:
         failures.append("the run ended within a minute: no memory baseline")
-    for k, g in growth.items():
-        if g > 1024:
-            failures.append("%s grew by %d kB" % (k, g))
     n = int(round(duration / a.exchange)) + 1
     files = bag_files(a.bag, a.split_mb)
     counts = {}
