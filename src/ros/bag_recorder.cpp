@@ -150,6 +150,12 @@ bool BagRecorder::init() {
           bag_->write(topic, arrivalTime(*msg, source), msg, event.getConnectionHeaderPtr());
           ++written_;
           ++file_written_;
+#if defined(__GLIBC__)
+          // glibc keeps the pages of freed messages in the arenas, so the process's resident
+          // memory follows the highest it ever held. Handing free pages back every 2^17
+          // messages (seconds, in a fast run) lets it follow what is held now.
+          if ((written_ & ((1u << 17) - 1)) == 0) malloc_trim(0);
+#endif
           if (split_bytes_ > 0 && bag_->getSize() >= split_bytes_) {
             closeFile();
 #if defined(__GLIBC__)
