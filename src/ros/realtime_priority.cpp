@@ -4,6 +4,7 @@
 #include <ros/poll_manager.h>
 #include <sched.h>
 
+#include <cerrno>
 #include <cstring>
 
 namespace catamaran_sim {
