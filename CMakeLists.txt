@@ -186,12 +186,19 @@ if(benchmark_FOUND)
   target_link_libraries(bench_core catamaran_core benchmark::benchmark)
   target_compile_definitions(bench_core PRIVATE
     CATAMARAN_SIM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  add_custom_target(benchmarks DEPENDS bench_core simulate odom_period_probe)
+  # The system calls of one message of roscpp's TCP transport (scripts/benchmark_exchange.sh).
+  add_executable(bench_transport EXCLUDE_FROM_ALL bench/bench_transport.cpp)
+  find_package(Threads REQUIRED)
+  target_link_libraries(bench_transport benchmark::benchmark Threads::Threads)
+  add_custom_target(benchmarks DEPENDS bench_core bench_transport simulate odom_period_probe lockstep_exchange)
 endif()
 # The suite's timing probe (scripts/benchmark_suite.sh): a plain ROS subscriber, no core.
 add_executable(odom_period_probe EXCLUDE_FROM_ALL bench/odom_period_probe.cpp)
 target_include_directories(odom_period_probe PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(odom_period_probe ${catkin_LIBRARIES})
+# The bare three-process lockstep exchange (scripts/benchmark_exchange.sh): no model.
+add_executable(lockstep_exchange EXCLUDE_FROM_ALL bench/lockstep_exchange.cpp)
+target_link_libraries(lockstep_exchange catamaran_ros)
 
 # ---------------------------------------------------------------------------------------------
 install(TARGETS catamaran_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

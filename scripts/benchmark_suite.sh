@@ -15,17 +15,13 @@
 #   usage: [RUNS=3] [SIM_SECONDS=600] [JITTER_SECONDS=60] [JITTER_RUNS=2] [LOCKSTEP=0]
 #          scripts/benchmark_suite.sh  (after setup.sh; LOCKSTEP=0 runs part 2 only)
 set -euo pipefail
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/bench_ros_env.sh"
 runs="${RUNS:-3}"
 sim_seconds="${SIM_SECONDS:-600}"
 jitter_seconds="${JITTER_SECONDS:-60}"
 jitter_runs="${JITTER_RUNS:-2}"
-export ROS_HOSTNAME=127.0.0.1 ROSCONSOLE_STDOUT_LINE_BUFFERED=1
-unset ROS_IP
-set +u; source "$here/_build/devel/setup.bash"; set -u
 breeze="$here/config/environment/steady_breeze.yaml"
-echo "== machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), $(date -u +%Y-%m-%dT%H:%MZ), git $(git -C "$here" rev-parse --short HEAD)"
+machine_line
 
 # The resident memory [kB] of every process of the launch (ours, robot_state_publisher).
 rss_of_nodes() {
@@ -40,8 +36,8 @@ probe="$here/_build/devel/lib/catamaran_sim/odom_period_probe"
 [ -x "$probe" ] || "$here/scripts/build.sh" --target odom_period_probe >/dev/null
 
 run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s], $3 cpu_wake_latency_us
-  local port=$((20000 + RANDOM % 20000)) log rss=""
-  export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$(mktemp -d)"
+  local log rss=""
+  new_ros_home
   log="$ROS_HOME/launch.log"
   roslaunch -p "$port" catamaran_sim simulation.launch lockstep:=true real_time_factor:=0 \
     duration:="$sim_seconds" autopilot:=true environment_file:="$breeze" nodelets:="$1" \
@@ -71,9 +67,9 @@ done
 done
 
 jitter_run() {  # $1 nodelets (true|false), $2 SCHED_FIFO priority of the dynamics node and the probe (0 = none)
-  local port=$((20000 + RANDOM % 20000)) fifo=()
+  local fifo=()
   [ "$2" -gt 0 ] && fifo=(--fifo "$2")
-  export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$(mktemp -d)"
+  new_ros_home
   roslaunch -p "$port" catamaran_sim simulation.launch autopilot:=true environment_file:="$breeze" \
     nodelets:="$1" realtime_priority:="$2" >"$ROS_HOME/launch.log" 2>&1 &
   local launch=$!
