@@ -67,7 +67,7 @@ find_package(rostest REQUIRED)
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(${PROJECT_SOURCE_DIR}/launch)
 foreach(t topics frames reset_pause bad_input bad_params two_boats actuator_failsafe
-    environment environment_params sensors faults_respawn faults_autopilot capsize)
+    environment environment_params sensors faults_respawn faults_fast faults_autopilot capsize)
   add_rostest(integration/${t}.test DEPENDENCIES dynamics_node actuator_node environment_node sensor_node simulate)
 endforeach()
 # Several whole lockstep runs compared with each other and with `simulate`.

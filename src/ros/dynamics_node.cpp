@@ -5,6 +5,8 @@
 #include <geometry_msgs/AccelStamped.h>
 #include <nav_msgs/Odometry.h>
 
+#include <boost/make_shared.hpp>
+
 #include <cmath>
 
 #include "catamaran_sim/model/kinematics.h"
@@ -147,6 +149,15 @@ bool DynamicsNode::init() {
 }
 
 void DynamicsNode::setupRos() {
+  // A process in lockstep as fast as possible: the inputs' callbacks on the poll thread, which
+  // steps as soon as the last has arrived (stepOnArrival). Paced, or following /clock, or as a
+  // nodelet (the queue given), every callback runs on the stepping thread as before.
+  step_on_arrival_ = queue_ == &own_queue_ && lockstep_ && !(rtf_ > 0.0) && publish_clock_;
+  if (step_on_arrival_) {
+    inline_queue_ = std::make_unique<InlineCallbackQueue>(&own_queue_);
+    nh_.setCallbackQueue(inline_queue_.get());
+    pnh_.setCallbackQueue(inline_queue_.get());
+  }
   // Deep outgoing queues: a lockstep run as nodelets outpaces a slow remote subscriber (a
   // Python test, a recorder) by thousands of messages, and none may be dropped.
   constexpr uint32_t kStateQueue = 20000;
@@ -194,6 +205,7 @@ void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::C
   in.value = wrenchMsgToFrd(msg->wrench);
   in.stamp = msg->header.stamp;
   in.received = true;
+  stepOnArrival();
 }
 
 void DynamicsNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
@@ -206,6 +218,7 @@ void DynamicsNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg)
   in.value.head<2>() = ned.head<2>();  // the hull model takes the horizontal current only
   in.stamp = msg->header.stamp;
   in.received = true;
+  stepOnArrival();
 }
 
 void DynamicsNode::onClock(const rosgraph_msgs::Clock::ConstPtr& msg) { clock_in_ = msg->clock; }
@@ -255,6 +268,7 @@ bool DynamicsNode::onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Re
     if ((x_ - given).cwiseAbs().maxCoeff() > 1e-12)
       ROS_WARN("%s: reset: the 3-DOF model holds z, roll and pitch (and w, p, q) at 0: set to 0", name_.c_str());
   }
+  if (failed_) published_k_ = kNone;  // the step is taken again: its (reset) state goes out again
   failed_ = false;
   anchor_wall_ = ros::WallTime::now();
   anchor_k_ = k_;
@@ -273,13 +287,21 @@ bool DynamicsNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::R
   return true;
 }
 
-void DynamicsNode::waitForLockstepInputs() {
-  const ros::Time t = simTime();
-  const auto names = [](const std::vector<HeldInput*>& v) {
-    std::string s;
-    for (const HeldInput* in : v) s += (s.empty() ? "" : ", ") + in->name;
-    return s;
-  };
+namespace {
+std::string namesOf(const std::vector<HeldInput*>& v) {
+  std::string s;
+  for (const HeldInput* in : v) s += (s.empty() ? "" : ", ") + in->name;
+  return s;
+}
+
+/// A callback that does nothing: queued, it wakes the thread that waits on the queue.
+class WakeUp : public ros::CallbackInterface {
+ public:
+  CallResult call() override { return Success; }
+};
+}  // namespace
+
+void DynamicsNode::noticeReturns() {
   // An absent input is back with its first message stamped after its outage began (it answers
   // the odometry again): from this step on it is waited for again.
   std::vector<HeldInput*> back;
@@ -289,14 +311,48 @@ void DynamicsNode::waitForLockstepInputs() {
     ++in->returns;
     if (in->outage_warned) back.push_back(in);
   }
-  if (!back.empty()) {
-    last_problem_ = "lockstep: " + names(back) + " answering again at t = " + std::to_string(t.toSec()) + " s";
-    ROS_INFO("%s: lockstep: %s answering again (last stamp %.3f s); waiting for it again from t = %.3f s",
-             name_.c_str(), names(back).c_str(), back.front()->stamp.toSec(), t.toSec());
-  }
+  if (back.empty()) return;
+  const double t = simTime().toSec();
+  last_problem_ = "lockstep: " + namesOf(back) + " answering again at t = " + std::to_string(t) + " s";
+  ROS_INFO("%s: lockstep: %s answering again (last stamp %.3f s); waiting for it again from t = %.3f s",
+           name_.c_str(), namesOf(back).c_str(), back.front()->stamp.toSec(), t);
+}
 
-  const auto waited = [](const HeldInput* in) { return in->required_in_lockstep && !in->absent; };
-  const auto arrived = [&](const HeldInput* in) { return !waited(in) || (in->received && in->stamp == t); };
+bool DynamicsNode::lockstepInputsArrived() const {
+  for (const HeldInput* in : inputs_)
+    if (!arrived(in)) return false;
+  return true;
+}
+
+void DynamicsNode::stepOnArrival() {
+  if (!step_on_arrival_ || !node_lock_ || paused_ || failed_ || !running()) return;
+  if (published_k_ != k_) return;  // the stepping thread has yet to publish this step's state
+  noticeReturns();
+  if (!lockstepInputsArrived()) return;
+  if (end_k_ && k_ >= end_k_) return wakeSteppingThread();  // the answers to the final state
+  for (HeldInput* in : inputs_)
+    if (in->required_in_lockstep && in->absent) ++in->not_waited;
+  ++exchanges_on_arrival_;
+  // The steps to the next exchange (or the end), with the inputs held, as run() takes them.
+  do {
+    if (!stepOnce()) return wakeSteppingThread();
+  } while (k_ % publish_every_ != 0 && !(end_k_ && k_ >= end_k_));
+  publishState();
+  if (end_k_ && k_ >= end_k_) wakeSteppingThread();
+}
+
+void DynamicsNode::wakeSteppingThread() { own_queue_.addCallback(boost::make_shared<WakeUp>()); }
+
+void DynamicsNode::serve(ros::WallDuration timeout) {
+  if (!node_lock_) return queue_->callAvailable(timeout);
+  node_lock_->unlock();  // the poll thread's callbacks may step meanwhile
+  queue_->callAvailable(timeout);
+  node_lock_->lock();
+}
+
+bool DynamicsNode::waitForLockstepInputs() {
+  const ros::Time t = simTime();
+  noticeReturns();
   std::vector<HeldInput*> gone;  // marked absent in this wait
   std::string why;
   const auto markAbsent = [&](HeldInput* in, const std::string& reason) {
@@ -310,7 +366,7 @@ void DynamicsNode::waitForLockstepInputs() {
   // Until every required input has answered once, a peer may still be connecting and miss
   // an odometry message: re-send the same state (same stamp) every 0.2 s while waiting.
   bool starting = false;
-  for (const HeldInput* in : inputs_) starting = starting || (waited(in) && !in->received);
+  for (const HeldInput* in : inputs_) starting = starting || (waitedFor(in) && !in->received);
   ros::WallTime resend = ros::WallTime::now() + ros::WallDuration(0.2);
   bool timed_out = false;
   for (;;) {
@@ -334,7 +390,8 @@ void DynamicsNode::waitForLockstepInputs() {
     }
     publishClock(ClockSend::kIfDue);  // one held back by ~clock_max_rate, once it is due
     // Wake at least every 50 ms to notice a publisher that has gone.
-    queue_->callAvailable(std::min({deadline, resend, now + ros::WallDuration(0.05)}) - now);
+    serve(std::min({deadline, resend, now + ros::WallDuration(0.05)}) - now);
+    if (simTime() != t) return false;  // the poll thread had every input and stepped on
   }
   if (timed_out)
     for (HeldInput* in : inputs_) {
@@ -345,18 +402,19 @@ void DynamicsNode::waitForLockstepInputs() {
     }
   for (HeldInput* in : inputs_)
     if (in->required_in_lockstep && in->absent) ++in->not_waited;
-  if (gone.empty()) return;
+  if (gone.empty()) return true;
   // One line per outage; outages that follow each other within the throttle period (a peer
   // slower than lockstep_timeout) are counted in the diagnostics, not printed.
   const ros::WallTime now = ros::WallTime::now();
   const bool warn = last_outage_warn_wall_.isZero() || (now - last_outage_warn_wall_).toSec() >= kWarnPeriod;
   for (HeldInput* in : gone) in->outage_warned = warn;
   last_problem_ = "lockstep: absent since t = " + std::to_string(t.toSec()) + " s: " + why;
-  if (!warn) return;
+  if (!warn) return true;
   last_outage_warn_wall_ = now;
   ROS_WARN("%s: lockstep: %s absent at t = %.3f s (%s); holding the last value and stepping on without "
            "waiting for it until it answers again (warned once per outage)",
-           name_.c_str(), names(gone).c_str(), t.toSec(), why.c_str());
+           name_.c_str(), namesOf(gone).c_str(), t.toSec(), why.c_str());
+  return true;
 }
 
 void DynamicsNode::checkCapsize() {
@@ -378,13 +436,13 @@ void DynamicsNode::checkCapsize() {
 
 void DynamicsNode::waitUntilDue() {
   if (!publish_clock_) {  // follow another node's /clock: step k -> k+1 once it shows t_k
-    while (running() && clock_in_ < simTime()) queue_->callAvailable(ros::WallDuration(0.01));
+    while (running() && clock_in_ < simTime()) serve(ros::WallDuration(0.01));
     return;
   }
   if (rtf_ <= 0.0) return;
   const ros::WallTime due = anchor_wall_ + ros::WallDuration((k_ - anchor_k_) * step_ / rtf_);
   ros::WallTime now = ros::WallTime::now();
-  for (; now < due && running(); now = ros::WallTime::now()) queue_->callAvailable(due - now);
+  for (; now < due && running(); now = ros::WallTime::now()) serve(due - now);
   if (k_ % publish_every_ == 0) pacing_.add((now - due).toSec());  // a step that publishes
 }
 
@@ -401,49 +459,44 @@ int DynamicsNode::run() {
              scheduling_.c_str());
     poll_priority_.request(realtime_priority_);  // the poll thread writes every message to other processes
   }
+  // As a process in lockstep as fast as possible, the poll thread steps too (stepOnArrival):
+  // this thread holds the node's lock except while it waits.
+  std::unique_lock<std::recursive_mutex> lock;
+  if (inline_queue_) {
+    lock = std::unique_lock<std::recursive_mutex>(inline_queue_->mutex());
+    node_lock_ = &lock;
+  }
   anchor_wall_ = stats_wall_ = ros::WallTime::now();
   const ros::WallTime start = anchor_wall_;
-  const uint64_t end_k = duration_ > 0 ? static_cast<uint64_t>(std::llround(duration_ / step_)) : 0;
-  while (running() && (end_k == 0 || k_ < end_k)) {
-    queue_->callAvailable();
+  end_k_ = duration_ > 0 ? static_cast<uint64_t>(std::llround(duration_ / step_)) : 0;
+  while (running() && (end_k_ == 0 || k_ < end_k_)) {
+    serve();
     publishDiagnostics();
     if (paused_ || failed_) {
       // Paused (or stopped) after a /clock held back by ~clock_max_rate: show the time last due.
       // (Paused at the start, the first /clock comes with the first state.)
       if (clock_sent_ > 0) publishClock(ClockSend::kIfBehind);
-      queue_->callAvailable(ros::WallDuration(0.01));
+      serve(ros::WallDuration(0.01));
       continue;
     }
     waitUntilDue();
     if (k_ % publish_every_ == 0) {
-      publishState();
-      if (lockstep_) waitForLockstepInputs();
+      if (published_k_ != k_) publishState();
+      if (lockstep_ && !waitForLockstepInputs()) continue;  // the poll thread stepped on
     } else if (!lockstep_) {  // in lockstep the clock moves at exchanges
       publishClock(ClockSend::kIfDue);
     }
-    const model::StateVector before = x_;
-    model::step(*model_, integrator_, attitude_, currentInputs(), step_, x_);
-    if (!x_.allFinite()) {
-      x_ = before;  // keep the last finite state; the non-finite one is never published
-      failed_ = true;
-      last_problem_ = "the state became non-finite in the step from t = " + std::to_string(simTime().toSec()) +
-                      " s; integration stopped (call ~reset to go on)";
-      ROS_ERROR("%s: %s", name_.c_str(), last_problem_.c_str());
-      publishDiagnostics(true);
-      continue;
-    }
-    ++k_;
-    checkCapsize();
+    stepOnce();
   }
-  if (end_k && k_ >= end_k) {
-    publishState();  // the final state at t = duration
+  if (end_k_ && k_ >= end_k_) {
+    if (published_k_ != k_) publishState();  // the final state at t = duration
     publishClock(ClockSend::kIfBehind);
     if (lockstep_) waitForLockstepInputs();  // and the other nodes' answers to it
     // Stay a while so that subscribers (a bag recorder) receive the last messages before
     // the launch shuts down with this required node.
     for (const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(end_linger_);
          running() && ros::WallTime::now() < until;)
-      queue_->callAvailable(ros::WallDuration(0.01));
+      serve(ros::WallDuration(0.01));
   }
   const double wall = (ros::WallTime::now() - start).toSec();
   long rss_kb = 0;
@@ -458,7 +511,25 @@ int DynamicsNode::run() {
            name_.c_str(), static_cast<unsigned long>(k_), simTime().toSec(), wall, k_ / wall,
            simTime().toSec() / wall, rss_kb, static_cast<unsigned long>(clock_sent_), pacingSummary().c_str());
   publishDiagnostics(true);
+  node_lock_ = nullptr;  // the poll thread steps no more
   return failed_ ? 3 : 0;
+}
+
+bool DynamicsNode::stepOnce() {
+  const model::StateVector before = x_;
+  model::step(*model_, integrator_, attitude_, currentInputs(), step_, x_);
+  if (!x_.allFinite()) {
+    x_ = before;  // keep the last finite state; the non-finite one is never published
+    failed_ = true;
+    last_problem_ = "the state became non-finite in the step from t = " + std::to_string(simTime().toSec()) +
+                    " s; integration stopped (call ~reset to go on)";
+    ROS_ERROR("%s: %s", name_.c_str(), last_problem_.c_str());
+    publishDiagnostics(true);
+    return false;
+  }
+  ++k_;
+  checkCapsize();
+  return true;
 }
 
 }  // namespace ros_glue

@@ -25,6 +25,7 @@
 #include "catamaran_sim/model/integrator.h"
 #include "catamaran_sim/model/vessel_model.h"
 #include "cpu_wake_latency.h"
+#include "inline_callback_queue.h"
 #include "lateness_histogram.h"
 #include "realtime_priority.h"
 
@@ -87,7 +88,24 @@ class DynamicsNode {
   static std::string stampProblem(const ros::Time& stamp, const ros::Time& held);
   bool onReset(catamaran_sim::Reset::Request& req, catamaran_sim::Reset::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
-  void waitForLockstepInputs();
+  /// \brief Waits until every lockstep input stamped with the current sim time has arrived (or
+  /// is given up on: absent). False if the poll thread stepped on meanwhile (stepOnArrival).
+  bool waitForLockstepInputs();
+  /// \brief An absent input that answers again (stamped after its outage began) is waited for again.
+  void noticeReturns();
+  bool waitedFor(const HeldInput* in) const { return in->required_in_lockstep && !in->absent; }
+  bool arrived(const HeldInput* in) const { return !waitedFor(in) || (in->received && in->stamp == simTime()); }
+  bool lockstepInputsArrived() const;
+  /// \brief Processes in lockstep as fast as possible: each input's callback, on roscpp's poll
+  /// thread, calls this; once the last input of the exchange has arrived it steps to the next
+  /// exchange and publishes its state there, so that no other thread has to wake (the stepping
+  /// thread then only supervises: timeouts, outages, diagnostics, services, the end).
+  void stepOnArrival();
+  /// \brief One step of the model (false if the state went non-finite: integration stopped).
+  bool stepOnce();
+  /// \brief Serves the node's callback queue for up to `timeout`, without the node's lock.
+  void serve(ros::WallDuration timeout = ros::WallDuration());
+  void wakeSteppingThread();
   /// \brief Capsize detection (model/capsize.h) after each step: one log line per capsize.
   void checkCapsize();
   void waitUntilDue();
@@ -107,6 +125,13 @@ class DynamicsNode {
   ros::NodeHandle nh_, pnh_;
   ros::CallbackQueue own_queue_;
   ros::CallbackQueue* queue_;  ///< own_queue_, or the one given (it outlives this node)
+  /// Processes in lockstep as fast as possible (step_on_arrival_): the message callbacks run at
+  /// once on the poll thread, the rest on own_queue_; its mutex is the node's lock, which the
+  /// stepping thread holds except while it waits (serve).
+  std::unique_ptr<InlineCallbackQueue> inline_queue_;
+  std::unique_lock<std::recursive_mutex>* node_lock_ = nullptr;
+  bool step_on_arrival_ = false;
+  unsigned long exchanges_on_arrival_ = 0;  ///< exchanges stepped by the poll thread
   std::string name_;
 
   // parameters
@@ -135,6 +160,9 @@ class DynamicsNode {
   std::unique_ptr<model::VesselModel> model_;
   model::StateVector x_, x0_;
   uint64_t k_ = 0;                  ///< steps done; sim time = k step
+  uint64_t end_k_ = 0;              ///< the last step (duration / step); 0 = none
+  static constexpr uint64_t kNone = ~0ULL;
+  uint64_t published_k_ = kNone;    ///< the step whose state was last published
   std::atomic<bool> stop_{false};
   bool paused_ = false;
   bool failed_ = false;             ///< the state went non-finite: integration stopped

@@ -66,6 +66,7 @@ void DynamicsNode::publishClock(ClockSend when) {
 
 void DynamicsNode::publishState() {
   const ros::Time stamp = simTime();
+  published_k_ = k_;
   publishClock(ClockSend::kIfDue);
   const Eigen::Vector3d p_ned = x_.segment<3>(model::kPos);
   const model::Vec6 nu = x_.segment<6>(model::kNu);
@@ -198,6 +199,7 @@ void DynamicsNode::publishDiagnostics(bool force) {
   addValue(s, "real-time factor", std::to_string(achieved_rtf_));
   addValue(s, "paused", paused_ ? "true" : "false");
   addValue(s, "stepping thread", scheduling_.empty() ? "not started" : scheduling_);
+  if (step_on_arrival_) addValue(s, "exchanges stepped on the poll thread", std::to_string(exchanges_on_arrival_));
   if (realtime_priority_ > 0) addValue(s, "poll thread", poll_priority_.state().empty() ? "not yet" : poll_priority_.state());
   if (publish_clock_ && rtf_ > 0.0) {  // how late the published steps' wake-ups came (paced runs)
     addValue(s, "pacing lateness p99 [ms]", std::to_string(pacing_.quantile(0.99) * 1e3));

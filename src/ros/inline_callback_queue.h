@@ -32,6 +32,9 @@ class InlineCallbackQueue : public ros::CallbackQueueInterface {
   void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t owner_id) override;
   void removeByID(uint64_t owner_id) override { deferred_->removeByID(owner_id); }
   unsigned long inlineCalls() const { return inline_calls_; }  ///< message callbacks run at once
+  /// The lock held around every callback; a node whose own thread shares state with them holds
+  /// it too (dynamics_node in lockstep).
+  std::recursive_mutex& mutex() { return mutex_; }
 
  private:
   ros::CallbackQueueInterface* deferred_;

@@ -153,6 +153,37 @@ class Rosout:
                     m.name not in exclude]
 
 
+class NodeDiagnostics:
+    """Every /diagnostics status of one node (whose name contains `name_part`) with its wall
+    arrival time."""
+
+    def __init__(self, name_part):
+        import threading
+        from diagnostic_msgs.msg import DiagnosticArray
+        self.name_part = name_part
+        self.lock = threading.Lock()
+        self.samples = []  # (wall time, {key: value})
+        self.sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self._add, queue_size=None)
+
+    def _add(self, arr):
+        values, _, _ = diag_values(arr, self.name_part)
+        if values is not None:
+            with self.lock:
+                self.samples.append((time.time(), values))
+
+    def latest(self):
+        with self.lock:
+            return self.samples[-1][1] if self.samples else None
+
+    def after(self, wall, wall_timeout=5.0):
+        """(arrival, values) of the first sample that arrived after `wall`."""
+        def got():
+            with self.lock:
+                return [x for x in self.samples if x[0] > wall]
+        wait_for(got, wall_timeout, "diagnostics of %s" % self.name_part)
+        return got()[0]
+
+
 def non_finite(msg, path=""):
     """The first non-finite float in a message (recursively), as 'field = value', or None."""
     if isinstance(msg, float):
