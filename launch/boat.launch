@@ -50,6 +50,12 @@
   <arg name="cpu_wake_latency_us" default="-1" doc="dynamics_node's PM QoS request on CPU wake-up latency [us]; -1 = none"/>
   <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority (1-99) of dynamics_node's stepping thread in a paced run; 0 = the normal policy"/>
   <arg name="clock_max_rate" default="200" doc="owns_clock: at most this many /clock messages per wall second [Hz]; 0 = every step or exchange"/>
+  <arg name="batch_scheduling" default="$(eval float(arg('real_time_factor')) == 0.0)"
+       doc="the nodes as processes (and robot_state_publisher) under SCHED_BATCH (chrt, util-linux); default: as fast as possible (real_time_factor 0)"/>
+  <!-- Under SCHED_BATCH a woken process does not preempt the one that woke it: a node writes
+       all of a step's messages before their receivers run, instead of giving up the CPU at each
+       message (BENCHMARKS.md, issue 7). Paced runs keep the normal policy, for latency. -->
+  <arg name="node_prefix" value="$(eval 'chrt --batch 0' if arg('batch_scheduling') else '')"/>
   <!-- With a longer exchange the state (odometry) comes at 1 / exchange_period: the sensors
        sample it at that rate at most. -->
   <arg name="exchanging" value="$(eval arg('lockstep') and float(arg('exchange_period')) > 0.0)"/>
@@ -78,7 +84,8 @@
 
     <param name="robot_description"
            command="$(find catamaran_sim)/scripts/make_urdf.py --prefix $(arg ns)/"/>
-    <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
+    <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"
+          launch-prefix="$(arg node_prefix)"/>
     <group if="$(arg actuators)" ns="actuator_node">
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
@@ -123,13 +130,16 @@
     <!-- The nodes, with the parameters above in their private namespaces: each its own
          process, or (nodelets:=true) all nodelets of one process, nodelet_suite. -->
     <group unless="$(arg nodelets)">
-      <node name="dynamics_node" pkg="catamaran_sim" type="dynamics_node" output="screen" required="true"/>
-      <node if="$(arg actuators)" name="actuator_node" pkg="catamaran_sim" type="actuator_node" output="screen"/>
+      <node name="dynamics_node" pkg="catamaran_sim" type="dynamics_node" output="screen" required="true"
+            launch-prefix="$(arg node_prefix)"/>
+      <node if="$(arg actuators)" name="actuator_node" pkg="catamaran_sim" type="actuator_node" output="screen"
+            launch-prefix="$(arg node_prefix)"/>
       <node if="$(arg environment)" name="environment_node" pkg="catamaran_sim" type="environment_node"
-            output="screen"/>
+            output="screen" launch-prefix="$(arg node_prefix)"/>
       <node if="$(arg autopilot)" name="autopilot_node" pkg="catamaran_sim" type="autopilot_node" output="screen"
-            required="$(arg autopilot_exit_when_done)"/>
-      <node if="$(arg sensors)" name="sensor_node" pkg="catamaran_sim" type="sensor_node" output="screen"/>
+            required="$(arg autopilot_exit_when_done)" launch-prefix="$(arg node_prefix)"/>
+      <node if="$(arg sensors)" name="sensor_node" pkg="catamaran_sim" type="sensor_node" output="screen"
+            launch-prefix="$(arg node_prefix)"/>
     </group>
     <node if="$(arg nodelets)" name="nodelet_suite" pkg="catamaran_sim" type="nodelet_suite" output="screen"
           required="true">

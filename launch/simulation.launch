@@ -33,6 +33,8 @@
        doc="lockstep: the nodes exchange state and wrenches every this [s], holding the wrenches in between; 0 = every step"/>
   <arg name="cpu_wake_latency_us" default="-1"
        doc="dynamics_node holds this CPU wake-up latency [us] (PM QoS, /dev/cpu_dma_latency, needs root) while it runs; -1 = leave the machine alone; 0 helps where waking an idle CPU is slow (BENCHMARKS.md)"/>
+  <arg name="batch_scheduling" default="$(eval float(arg('real_time_factor')) == 0.0)"
+       doc="the nodes as processes under SCHED_BATCH (a woken node does not preempt the one that woke it: faster lockstep); default: as fast as possible (real_time_factor 0)"/>
   <arg name="realtime_priority" default="0"
        doc="SCHED_FIFO priority (1-99) of the dynamics node's stepping thread, for a steadier period in real time (needs root or an rtprio limit); 0 = the normal policy; only with real_time_factor > 0"/>
   <arg name="clock_max_rate" default="200"
@@ -70,6 +72,7 @@
     <arg name="cpu_wake_latency_us" value="$(arg cpu_wake_latency_us)"/>
     <arg name="clock_max_rate" value="$(arg clock_max_rate)"/>
     <arg name="realtime_priority" value="$(arg realtime_priority)"/>
+    <arg name="batch_scheduling" value="$(arg batch_scheduling)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="nodelet_threads" value="$(arg nodelet_threads)"/>
     <arg name="nodelet_single_thread" value="$(arg nodelet_single_thread)"/>

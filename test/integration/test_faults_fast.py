@@ -3,7 +3,8 @@
 where the dynamics node steps on roscpp's poll thread as soon as the last input of an exchange
 has arrived, and its own thread only supervises. From the node's diagnostics (once a wall
 second) and /rosout:
-(1) the poll thread takes nearly every exchange, and every exchange waits for every input;
+(1) the poll thread takes nearly every exchange, and every exchange waits for every input; the
+    node runs under SCHED_BATCH (the launch's batch_scheduling default as fast as possible);
 (2) ~pause stops sim time (a service, on the node's own thread, under the node's lock) and
     un-pausing starts it again;
 (3) actuator_node crashes (SIGKILL) and is started again 1 s later: the outage costs one
@@ -72,7 +73,7 @@ class FastLockstepFaults(unittest.TestCase):
     def test_1_poll_thread_steps_and_waits_for_every_input(self):
         self.check_every_exchange_waited("running")
         d = self.diag.latest()
-        self.assertEqual(d["stepping thread"], "SCHED_OTHER")
+        self.assertEqual(d["stepping thread"], "SCHED_BATCH", "launched under SCHED_BATCH (batch_scheduling)")
         for k in INPUTS:
             self.assertEqual(self.counts(d)[k], (0, 0))
 
