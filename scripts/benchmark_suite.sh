@@ -23,12 +23,22 @@ jitter_runs="${JITTER_RUNS:-2}"
 breeze="$here/config/environment/steady_breeze.yaml"
 machine_line
 
-# The resident memory [kB] of every process of the launch (ours, robot_state_publisher).
-rss_of_nodes() {
+# name=pid of every process of the launch (ours, robot_state_publisher).
+pids_of_nodes() {
   for name in dynamics_node actuator_node environment_nod sensor_node autopilot_node nodelet_suite robot_state_pub; do
-    for p in $(pgrep -x "$name"); do
-      printf "%s=%s " "$name" "$(awk '/VmRSS/ {print $2}' /proc/$p/status 2>/dev/null)"
-    done
+    for p in $(pgrep -x "$name"); do printf "%s=%s " "$name" "$p"; done
+  done
+}
+# rss_now: name=VmRSS [kB] of each name=pid in $1, read with bash builtins only (no process,
+# no subshell): 14 processes started every half second (pgrep, awk) beside a timed run made the
+# suite as processes 20 % slower.
+rss_of_nodes() {
+  local entry k v rest
+  rss_now=""
+  for entry in $1; do
+    while read -r k v rest; do
+      [ "$k" = "VmRSS:" ] && { rss_now+="${entry%%=*}=$v "; break; }
+    done <"/proc/${entry#*=}/status" 2>/dev/null || true
   done
 }
 
@@ -43,10 +53,15 @@ run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s], $3 cpu_wake_l
     duration:="$sim_seconds" autopilot:=true environment_file:="$breeze" nodelets:="$1" \
     exchange_period:="$2" cpu_wake_latency_us:="${3:--1}" >"$log" 2>&1 &
   local launch=$!
-  # Resident memory near the end of the run (the processes exit with it).
+  # Resident memory near the end of the run (the processes exit with it); the process ids are
+  # looked up until all have started: six processes, or nodelet_suite and robot_state_publisher.
+  local pids="" expected=6 found=()
+  [ "$1" = true ] && expected=2
   while kill -0 $launch 2>/dev/null; do
     grep -q "dynamics_node: done:" "$log" 2>/dev/null && break
-    now="$(rss_of_nodes)"; [ -n "$now" ] && rss="$now"
+    [ ${#found[@]} -lt $expected ] && { pids="$(pids_of_nodes)"; read -r -a found <<<"$pids"; }
+    rss_of_nodes "$pids"
+    [ -n "$rss_now" ] && rss="$rss_now"
     sleep 0.5
   done
   wait $launch || true
