@@ -8,6 +8,7 @@ those topics (rosbag record would drop messages of a run faster than real time: 
 subscribes to each of them and every node of the run is connected to its inputs, then
 un-pauses the simulation (~pause_service, std_srvs/SetBool
 false). On shutdown it stops the recorder with SIGINT, so the bag is closed whole. Exits 1 if the recorder does not come up within ~timeout wall seconds."""
+import os
 import signal
 import subprocess
 import time
@@ -19,6 +20,18 @@ import rospy
 from std_srvs.srv import SetBool
 
 EXTRA = ("/tf", "/tf_static", "/clock", "/diagnostics")
+
+
+def bag_files(path, split_mb):
+    """The files a recording to `path` wrote, in order: `path` itself, or with ~split_size_mb > 0
+    its parts stem_0.bag, stem_1.bag, ... (as rosbag record --split names them)."""
+    if not split_mb:
+        return [path] if os.path.exists(path) else []
+    stem = path[:-4] if path.endswith(".bag") else path
+    files = []
+    while os.path.exists("%s_%d.bag" % (stem, len(files))):
+        files.append("%s_%d.bag" % (stem, len(files)))
+    return files
 
 
 def state(master):

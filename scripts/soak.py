@@ -29,6 +29,8 @@ import time
 
 import rosbag
 
+from record_run import bag_files  # the split files' names, as the recorder writes them
+
 NAMES = ("dynamics_node", "actuator_node", "environment_nod", "sensor_node", "autopilot_node",
          "nodelet_suite", "robot_state_pub", "bag_recorder")
 PER_EXCHANGE = ("/catamaran/odom", "/catamaran/accel", "/catamaran/actuator_wrench",
@@ -58,17 +60,6 @@ def rss_by_process():
             except (OSError, StopIteration):
                 pass
     return out
-
-
-def bag_files(path, split_mb):
-    """The files of the recording, in order: `path`, or split, its parts stem_0.bag, stem_1.bag, ..."""
-    if not split_mb:
-        return [path] if os.path.exists(path) else []
-    stem = path[:-4] if path.endswith(".bag") else path
-    files = []
-    while os.path.exists("%s_%d.bag" % (stem, len(files))):
-        files.append("%s_%d.bag" % (stem, len(files)))
-    return files
 
 
 def main():

@@ -218,8 +218,11 @@ class BadInput(unittest.TestCase):
         topics = dynamics_topics(NS) + dynamics_topics(LONE) + boat_topics()
         for t in topics:
             t.pub = rospy.Publisher(t.name, t.cls, queue_size=1000)
+        # Every receiver connected to this test's publisher, by name (a count of connections would
+        # count this test's own subscribers and the recorder's too, and pass before the receivers).
+        connected = lambda t: {c.endpoint_id for c in t.pub.impl.connections}  # noqa: E731
         for t in topics:
-            u.wait_for(lambda: t.pub.get_num_connections() >= len(t.receivers), 30, "subscribers of " + t.name)
+            u.wait_for(lambda: {n for n, _ in t.receivers} <= connected(t), 30, "subscribers of " + t.name)
         time.sleep(0.5)  # rospy: a publisher connected to a subscriber may not deliver at once
 
         jobs = [(t, t.cases(), t.receivers) for t in topics if t.cls is not ActuatorCommand]

@@ -22,6 +22,9 @@ import tempfile
 
 import rosbag
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from record_run import bag_files  # noqa: E402  (the split files' names, as the recorder writes them)
+
 STEP = 0.01  # [s] the launch's default step
 
 
@@ -51,12 +54,8 @@ def main():
            "environment_file:=" + os.path.join(root, "config", "environment", "breeze.yaml")]
     print("test_bag_record: " + " ".join(cmd), flush=True)
     r = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
-    files = [bag_path]
-    if split_mb:
-        files = []
-        while os.path.exists(os.path.join(tmp, "run_%d.bag" % len(files))):
-            files.append(os.path.join(tmp, "run_%d.bag" % len(files)))
-    if not files or not os.path.exists(files[0]):
+    files = bag_files(bag_path, split_mb)
+    if not files:
         print(r.stdout[-6000:])
         print("FAILED: no bag written")
         return 1
