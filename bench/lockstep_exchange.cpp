@@ -131,8 +131,6 @@ int main(int argc, char** argv) {
 
   if (role == "state") {
     StateRole state(nh, steps, inline_calls);
-    ros::AsyncSpinner spinner(1);  // what the inline queue defers (none here); idle otherwise
-    if (inline_calls) spinner.start();
     const double rate = state.run(own_queue);
     if (!(rate > 0.0)) return 1;
     std::printf("exchanges per second: %.0f (%llu exchanges, callbacks %s)\n", rate,

@@ -318,6 +318,11 @@ void DynamicsNode::noticeReturns() {
            name_.c_str(), namesOf(back).c_str(), back.front()->stamp.toSec(), t);
 }
 
+void DynamicsNode::countNotWaited() {
+  for (HeldInput* in : inputs_)
+    if (in->required_in_lockstep && in->absent) ++in->not_waited;
+}
+
 bool DynamicsNode::lockstepInputsArrived() const {
   for (const HeldInput* in : inputs_)
     if (!arrived(in)) return false;
@@ -330,8 +335,7 @@ void DynamicsNode::stepOnArrival() {
   noticeReturns();
   if (!lockstepInputsArrived()) return;
   if (end_k_ && k_ >= end_k_) return wakeSteppingThread();  // the answers to the final state
-  for (HeldInput* in : inputs_)
-    if (in->required_in_lockstep && in->absent) ++in->not_waited;
+  countNotWaited();
   ++exchanges_on_arrival_;
   // The steps to the next exchange (or the end), with the inputs held, as run() takes them.
   do {
@@ -400,8 +404,7 @@ bool DynamicsNode::waitForLockstepInputs() {
       markAbsent(in, "nothing stamped " + std::to_string(t.toSec()) + " s within " +
                          model::formatNumber(lockstep_timeout_) + " s");
     }
-  for (HeldInput* in : inputs_)
-    if (in->required_in_lockstep && in->absent) ++in->not_waited;
+  countNotWaited();
   if (gone.empty()) return true;
   // One line per outage; outages that follow each other within the throttle period (a peer
   // slower than lockstep_timeout) are counted in the diagnostics, not printed.

@@ -96,6 +96,8 @@ class DynamicsNode {
   bool waitedFor(const HeldInput* in) const { return in->required_in_lockstep && !in->absent; }
   bool arrived(const HeldInput* in) const { return !waitedFor(in) || (in->received && in->stamp == simTime()); }
   bool lockstepInputsArrived() const;
+  /// \brief An exchange stepped without waiting for the absent inputs: counted per input.
+  void countNotWaited();
   /// \brief Processes in lockstep as fast as possible: each input's callback, on roscpp's poll
   /// thread, calls this; once the last input of the exchange has arrived it steps to the next
   /// exchange and publishes its state there, so that no other thread has to wake (the stepping

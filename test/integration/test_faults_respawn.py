@@ -18,7 +18,6 @@ import unittest
 import rosnode
 import rospy
 import rostest
-from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
@@ -41,11 +40,10 @@ class Faults(unittest.TestCase):
     def setUpClass(cls):
         cls.procs = []
         cls.rosout = u.Rosout()
-        cls.diag = None
+        cls.diags = u.NodeDiagnostics(DYN + ":")
         cls.rec = u.Recorder([(NS + "/odom", Odometry), (NS + "/actuator_wrench", WrenchStamped),
                               (NS + "/disturbance_wrench", WrenchStamped), (NS + "/current", Vector3Stamped),
                               (NS + "/actuator_state", ActuatorState)])
-        rospy.Subscriber("/diagnostics", DiagnosticArray, cls._on_diag, queue_size=None)
         cls.cmd_pub = rospy.Publisher(NS + "/cmd", ActuatorCommand, queue_size=10)
         cls.commanding = threading.Event()
         cls.commanding.set()
@@ -59,11 +57,10 @@ class Faults(unittest.TestCase):
         for p in cls.procs:
             u.stop_process(p)
 
-    @classmethod
-    def _on_diag(cls, arr):
-        values, _, _ = u.diag_values(arr, DYN + ":")
-        if values is not None:
-            cls.diag = values
+    @property
+    def diag(self):
+        """The dynamics node's latest diagnostics {key: value}."""
+        return self.diags.latest()
 
     @classmethod
     def last(cls, name):
