@@ -24,6 +24,8 @@
        otherwise for actuator_wrench only. -->
   <arg name="lockstep_inputs" default=""/>
   <arg name="lockstep_environment" value="$(eval arg('environment') and arg('lockstep'))"/>
+  <arg name="environment_ahead" default="true"
+       doc="lockstep: the environment node sends the wind and current of the next exchange with each answer (they depend on time alone); their receivers here match them by stamp"/>
   <arg name="auto_inputs" value="$(eval ('[actuator_wrench, disturbance_wrench, current]' if arg('actuators') else '[disturbance_wrench, current]') if arg('lockstep_environment') else '[actuator_wrench]')"/>
   <arg name="inputs" value="$(eval arg('auto_inputs') if arg('lockstep_inputs') == '' else arg('lockstep_inputs'))"/>
   <arg name="owns_clock" default="true" doc="false: follow another node's /clock"/>
@@ -97,6 +99,7 @@
       <rosparam command="load" file="$(arg environment_file)"/>
       <param name="vessel" value="$(arg vessel)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="lockstep_send_ahead" value="$(arg environment_ahead)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
       <param if="$(eval arg('wind_speed') != '')" name="wind/speed" value="$(arg wind_speed)"/>
       <param if="$(eval arg('wind_direction_from_deg') != '')" name="wind/direction_from_deg"

@@ -43,8 +43,7 @@ __attribute__((always_inline)) inline void Environment::windAt(double t, Vec3* a
   *at_hull = speed * wind_.profileFactor(hull_wind_height_) * unit_to;
 }
 
-EnvironmentSample Environment::sample(double t, double north, double east, double psi,
-                                      const Vec6& nu) const {
+EnvironmentSample Environment::fluids(double t) const {
   EnvironmentSample s;
   // Calm air (speed 0; gusts need a speed) and a steady current are the same at every t:
   // taken once, at construction, by the same code.
@@ -55,6 +54,12 @@ EnvironmentSample Environment::sample(double t, double north, double east, doubl
     s.wind_hull_ned = steady_wind_hull_ned_;
   }
   s.current_ned = current_.params().varies() ? current_.velocityNed(t) : steady_current_;
+  return s;
+}
+
+EnvironmentSample Environment::sample(double t, double north, double east, double psi,
+                                      const Vec6& nu) const {
+  EnvironmentSample s = fluids(t);
   if (windage_) s.wind_on_hull = windage_->wrench(nu, psi, s.wind_hull_ned);
   if (!waves_.calm()) s.waves = wave_loads_.wrench(waves_, north, east, psi, t, &s.elevation);
   return s;

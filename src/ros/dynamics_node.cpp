@@ -21,6 +21,7 @@ namespace ros_glue {
 
 namespace {
 constexpr double kWarnPeriod = 2.0;  // [s] wall, between warnings about rejected inputs
+constexpr size_t kMaxAhead = 64;     // values kept per input stamped after sim time (lockstep)
 }
 
 DynamicsNode::DynamicsNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, ros::CallbackQueue* queue)
@@ -202,7 +203,9 @@ void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::C
   const std::string problem = wrenchProblem(*msg, base_frame_);
   if (!problem.empty()) return reject(in, problem + "; holding the last one");
   if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
-  in.value = wrenchMsgToFrd(msg->wrench);
+  const model::Vec6 value = wrenchMsgToFrd(msg->wrench);
+  if (keepAhead(in, msg->header.stamp, value)) return;
+  in.value = value;
   in.stamp = msg->header.stamp;
   in.received = true;
   stepOnArrival();
@@ -214,11 +217,36 @@ void DynamicsNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg)
   if (!problem.empty()) return reject(in, problem + "; holding the last one");
   if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
   const Eigen::Vector3d ned = frames::enuToNed(fromMsg(msg->vector));
-  in.value.setZero();
-  in.value.head<2>() = ned.head<2>();  // the hull model takes the horizontal current only
+  model::Vec6 value = model::Vec6::Zero();
+  value.head<2>() = ned.head<2>();  // the hull model takes the horizontal current only
+  if (keepAhead(in, msg->header.stamp, value)) return;
+  in.value = value;
   in.stamp = msg->header.stamp;
   in.received = true;
   stepOnArrival();
+}
+
+bool DynamicsNode::keepAhead(HeldInput& in, const ros::Time& stamp, const model::Vec6& value) {
+  if (!lockstep_ || stamp <= simTime()) return false;
+  in.ahead[stamp] = value;
+  if (in.ahead.size() > kMaxAhead) {
+    in.ahead.erase(std::prev(in.ahead.end()));
+    reject(in, "more than " + std::to_string(kMaxAhead) + " messages stamped after sim time " +
+                   std::to_string(simTime().toSec()) + " s: dropped the latest");
+  }
+  return true;
+}
+
+void DynamicsNode::holdDueAhead() {
+  for (HeldInput* in : inputs_) {
+    const auto due_end = in->ahead.upper_bound(simTime());
+    if (due_end == in->ahead.begin()) continue;
+    const auto newest = std::prev(due_end);
+    in->value = newest->second;
+    in->stamp = newest->first;
+    in->received = true;
+    in->ahead.erase(in->ahead.begin(), due_end);
+  }
 }
 
 void DynamicsNode::onClock(const rosgraph_msgs::Clock::ConstPtr& msg) { clock_in_ = msg->clock; }
@@ -377,8 +405,10 @@ bool DynamicsNode::waitForLockstepInputs() {
     bool all = true;
     for (HeldInput* in : inputs_) {
       // A peer that had answered and whose publisher has gone (shut down, or the master told
-      // us it left) is absent at once: no wait for it.
-      if (!arrived(in) && in->received && in->subscriber.getNumPublishers() == 0) markAbsent(in, "its publisher is gone");
+      // us it left) is absent at once: no wait for it. So is one whose value of this step came
+      // before it went (the environment's current, sent one exchange ahead): it goes in the
+      // same outage as the peer's other inputs, not one step later.
+      if (waitedFor(in) && in->received && in->subscriber.getNumPublishers() == 0) markAbsent(in, "its publisher is gone");
       all = all && arrived(in);
     }
     if (all || !running()) break;
@@ -531,6 +561,7 @@ bool DynamicsNode::stepOnce() {
     return false;
   }
   ++k_;
+  holdDueAhead();
   checkCapsize();
   return true;
 }

@@ -16,6 +16,7 @@
 #include "catamaran_sim/Reset.h"
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -42,6 +43,9 @@ struct HeldInput {
   std::string name;
   model::Vec6 value = model::Vec6::Zero();  ///< wrench FRD [N, N m], or current NED in [0..1]
   ros::Time stamp{};                        ///< stamp of the held value
+  /// lockstep: values stamped after the present step, kept until sim time reaches their stamp
+  /// (the environment node sends the current one exchange ahead) [stamp -> value]
+  std::map<ros::Time, model::Vec6> ahead;
   bool received = false;
   bool required_in_lockstep = false;
   unsigned long rejected = 0;               ///< messages refused (non-finite, wrong frame)
@@ -96,6 +100,11 @@ class DynamicsNode {
   bool waitedFor(const HeldInput* in) const { return in->required_in_lockstep && !in->absent; }
   bool arrived(const HeldInput* in) const { return !waitedFor(in) || (in->received && in->stamp == simTime()); }
   bool lockstepInputsArrived() const;
+  /// \brief Lockstep: a value stamped after the present step is kept in `in.ahead` (true)
+  /// rather than held at once (false: hold it).
+  bool keepAhead(HeldInput& in, const ros::Time& stamp, const model::Vec6& value);
+  /// \brief Every input holds its newest value kept ahead whose stamp sim time has reached.
+  void holdDueAhead();
   /// \brief An exchange stepped without waiting for the absent inputs: counted per input.
   void countNotWaited();
   /// \brief Processes in lockstep as fast as possible: each input's callback, on roscpp's poll

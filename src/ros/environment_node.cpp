@@ -136,6 +136,7 @@ bool EnvironmentNode::readParams() {
   ParamReader r(pnh_);
   vessel_file_ = configPath(r.text("vessel", "catamaran.yaml"));
   lockstep_ = r.boolean("lockstep", false);
+  send_ahead_ = r.boolean("lockstep_send_ahead", false) && lockstep_;
   marker_rate_ = r.number("marker_rate", 2.0, 0.0, 1000.0, "Hz");
   const std::string prefix = r.framePrefix("frame_prefix");
   world_frame_ = r.frame("world_frame", "world");
@@ -256,10 +257,19 @@ void EnvironmentNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   b.nu << frames::fluToFrd(fromMsg(tw.linear)), frames::fluToFrd(fromMsg(tw.angular));
   const ros::Time t = msg->header.stamp;
   last_ = env_->sample(t.toSec(), b.north, b.east, b.psi, b.nu);
-  publish(t, b, last_);
+  // The wind and current of t went out with the last answer if it sent them ahead for t; an
+  // odometry answered before (a re-send at start-up: a peer may have missed them) gets them again.
+  const bool sent = send_ahead_ && !ahead_stamp_.isZero() && t == ahead_stamp_;
+  publish(t, b, last_, !sent);
+  if (send_ahead_ && have_odom_ && t > odom_time_) odom_spacing_ = t - odom_time_;
   ++answered_;
   have_odom_ = true;
   odom_time_ = t;
+  if (send_ahead_ && !odom_spacing_.isZero()) {
+    ahead_stamp_ = t + odom_spacing_;
+    publishFluids(ahead_stamp_, env_->fluids(ahead_stamp_.toSec()));
+    ++sent_ahead_;
+  }
   if (marker_rate_ > 0.0 && (!have_markers_ || t < marker_time_ || (t - marker_time_).toSec() >= 1.0 / marker_rate_ - 1e-9)) {
     publishMarkers(t, b, last_);
     marker_time_ = t;

@@ -50,7 +50,10 @@ class EnvironmentNode {
   void rejectOdom(const std::string& why);
   void onReconfigure(catamaran_sim::EnvironmentConfig& config, uint32_t level);
   // output (environment_publish.cpp)
-  void publish(const ros::Time& stamp, const BoatState& b, const model::EnvironmentSample& s);
+  /// \brief The answer to the odometry of `stamp`; `fluids`: with the wind and the current.
+  void publish(const ros::Time& stamp, const BoatState& b, const model::EnvironmentSample& s, bool fluids);
+  /// \brief `wind` and `current` of `stamp` (from s.wind_ned, s.current_ned).
+  void publishFluids(const ros::Time& stamp, const model::EnvironmentSample& s);
   void publishMarkers(const ros::Time& stamp, const BoatState& b, const model::EnvironmentSample& s);
   void publishDiagnostics();
 
@@ -60,6 +63,10 @@ class EnvironmentNode {
   // parameters
   std::string vessel_file_;
   bool lockstep_ = false;
+  /// lockstep: send the wind and current of the next odometry stamp with each answer (they
+  /// depend on time alone), so that their receivers need not wait for this node at the next
+  /// exchange. The next stamp is this one plus the spacing of the last two.
+  bool send_ahead_ = false;
   double marker_rate_ = 2.0;        ///< [Hz] sim; 0 = no markers
   std::string world_frame_, base_frame_;
 
@@ -80,6 +87,9 @@ class EnvironmentNode {
   ros::Time marker_time_;           ///< stamp of the last markers
   bool have_markers_ = false;
   model::EnvironmentSample last_;   ///< the last sample published
+  ros::Duration odom_spacing_;      ///< between the last two odometry stamps answered (0: none yet)
+  ros::Time ahead_stamp_;           ///< of the wind and current last sent ahead (0: none)
+  unsigned long sent_ahead_ = 0;
   unsigned long answered_ = 0, odom_rejected_ = 0;
   std::string last_problem_;
   ros::WallTime last_warn_;

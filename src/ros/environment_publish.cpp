@@ -58,14 +58,7 @@ visualization_msgs::Marker arrow(const std_msgs::Header& h, int id, const Eigen:
 }
 }  // namespace
 
-void EnvironmentNode::publish(const ros::Time& stamp, const BoatState& b, const model::EnvironmentSample& s) {
-  // The lockstep inputs of the dynamics node first, then the actuator node's wind.
-  geometry_msgs::WrenchStamped w;
-  w.header.stamp = stamp;
-  w.header.frame_id = base_frame_;
-  w.wrench = wrenchFrdToMsg(s.disturbance());
-  publishShared(wrench_pub_, w);
-
+void EnvironmentNode::publishFluids(const ros::Time& stamp, const model::EnvironmentSample& s) {
   geometry_msgs::Vector3Stamped v;
   v.header.stamp = stamp;
   v.header.frame_id = world_frame_;
@@ -73,6 +66,17 @@ void EnvironmentNode::publish(const ros::Time& stamp, const BoatState& b, const 
   publishShared(current_pub_, v);
   v.vector = toMsg(frames::nedToEnu(s.wind_ned));
   publishShared(wind_pub_, v);
+}
+
+void EnvironmentNode::publish(const ros::Time& stamp, const BoatState& b, const model::EnvironmentSample& s,
+                              bool fluids) {
+  // The lockstep inputs of the dynamics node first, then the actuator node's wind.
+  geometry_msgs::WrenchStamped w;
+  w.header.stamp = stamp;
+  w.header.frame_id = base_frame_;
+  w.wrench = wrenchFrdToMsg(s.disturbance());
+  publishShared(wrench_pub_, w);
+  if (fluids) publishFluids(stamp, s);
 
   w.wrench = wrenchFrdToMsg(s.wind_on_hull);
   publishShared(wind_hull_pub_, w);
@@ -81,7 +85,8 @@ void EnvironmentNode::publish(const ros::Time& stamp, const BoatState& b, const 
 
   const model::WaveParams& wp = env_->waves().params();
   catamaran_sim::SeaState sea;
-  sea.header = v.header;
+  sea.header.stamp = stamp;
+  sea.header.frame_id = world_frame_;
   sea.significant_height = wp.significant_height;
   sea.peak_period = wp.peak_period;
   // Travels TO chi = from + pi (NED, clockwise from north); ENU yaw = pi/2 - chi.
@@ -166,6 +171,7 @@ void EnvironmentNode::publishDiagnostics() {
   const model::EnvironmentParams& p = params_;
   addValue(s, "sim_time [s]", std::to_string(odom_time_.toSec()));
   addValue(s, "odometry answered", std::to_string(answered_));
+  addValue(s, "wind and current sent ahead", std::to_string(sent_ahead_));
   addValue(s, "odom rejected", std::to_string(odom_rejected_));
   addValue(s, "reconfigure refused", std::to_string(reconfigure_refused_));
   addValue(s, "mean wind speed [m/s]", std::to_string(p.wind.speed));

@@ -61,6 +61,7 @@ def main():
         return 1
     failures = []
     counts, odom_stamps, odom_early, odom_lag, clocks = {}, [], 0, 0.0, []
+    ahead_stamps = {"/catamaran/current": [], "/catamaran/wind": []}
     previous_end = None
     for path in files:
         with rosbag.Bag(path) as bag:
@@ -76,6 +77,8 @@ def main():
                     odom_lag = max(odom_lag, (t - m.header.stamp).to_sec())
                 elif topic == "/clock":
                     clocks.append(m.clock.to_nsec())
+                elif topic in ahead_stamps:
+                    ahead_stamps[topic].append(m.header.stamp.to_nsec())
     if split_mb:
         sizes = [os.path.getsize(f) for f in files]
         print("test_bag_record: %d files of %s bytes (split at %d MB)" % (len(files), sizes, split_mb))
@@ -86,9 +89,15 @@ def main():
                   "/catamaran/disturbance_wrench", "/catamaran/current", "/catamaran/wind", "/catamaran/waves",
                   "/catamaran/accel"]
     for t in every_step:
-        print("test_bag_record: %-32s %6d messages (expected %d)" % (t, counts.get(t, 0), steps))
-        if counts.get(t, 0) != steps:
-            failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), steps))
+        # The environment node sends the wind and current of the next step with each answer
+        # (lockstep_send_ahead): one more, for the step after the last.
+        expected = steps + (1 if t in ahead_stamps else 0)
+        print("test_bag_record: %-32s %6d messages (expected %d)" % (t, counts.get(t, 0), expected))
+        if counts.get(t, 0) != expected:
+            failures.append("%s: %d messages, expected %d" % (t, counts.get(t, 0), expected))
+    for t, stamps in ahead_stamps.items():
+        if sorted(stamps) != [int(round(k * STEP * 1e9)) for k in range(steps + 1)]:
+            failures.append("%s stamps are not t_k = k h for k = 0..%d" % (t, steps))
     # forces at forces_rate 20 Hz: every 5th step.
     expected_forces = int(round(duration * 20)) + 1
     print("test_bag_record: %-32s %6d messages (expected %d)" % ("/catamaran/forces", counts.get("/catamaran/forces", 0),

@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
 """Determinism of the environment, as one ctest: two lockstep runs of the whole boat with the
-same seed, gusts and waves (Hs 0.3 m), one at real-time factor 1 and one as fast as possible.
-Asserts that wind, current and wave elevation are identical at every common stamp (to 1e-12),
-that they vary (gusts and waves are on), and that the odometry is identical too (the actuator
-node uses the wind and current of the odometry's own stamp in lockstep)."""
+same seed, gusts, a varying current and waves (Hs 0.3 m), one at real-time factor 1 and one as
+fast as possible. Asserts that wind, current and wave elevation are identical at every common
+stamp (to 1e-12), that they vary (gusts, current and waves are on), and that the odometry is
+identical too (the actuator node uses the wind and current of the odometry's own stamp in
+lockstep). A third run as fast as possible with environment_ahead:=false (the environment
+node sends the wind and current with its answer to each odometry, not one exchange ahead)
+must give the same odometry, bit for bit: the dynamics and actuator nodes use the values of
+each stamp at that stamp, however early they came."""
 import json
 import os
 import shutil
@@ -12,9 +16,9 @@ import sys
 import tempfile
 
 
-def run_record(rtf, out, duration):
+def run_record(rtf, out, duration, ahead=True):
     cmd = ["rostest", "catamaran_sim", "environment_record.test", "rtf:=%s" % rtf, "out:=%s" % out,
-           "duration:=%s" % duration]
+           "duration:=%s" % duration, "ahead:=%s" % ("true" if ahead else "false")]
     print("test_environment_determinism: " + " ".join(cmd), flush=True)
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0 or not os.path.exists(out):
@@ -33,24 +37,28 @@ def main():
     try:
         a = run_record("1", os.path.join(tmp, "rtf1.json"), duration)
         b = run_record("0", os.path.join(tmp, "rtf0.json"), duration)
+        c = run_record("0", os.path.join(tmp, "rtf0_not_ahead.json"), duration, ahead=False)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     failures = []
-    for key in ("wind", "current", "elevation", "odom"):
-        common = sorted(set(a[key]) & set(b[key]), key=int)
-        if len(common) < 0.9 * duration / 0.01:
-            failures.append("%s: only %d common stamps" % (key, len(common)))
-        worst = 0.0
-        for s in common:
-            worst = max([worst] + [abs(x - y) for x, y in zip(flat(a[key][s]), flat(b[key][s]))])
-        values = {json.dumps(a[key][s]) for s in common}
-        print("test_environment_determinism: %s: %d common stamps, %d distinct values, max difference %.3g"
-              % (key, len(common), len(values), worst))
-        tol = 0.0 if key == "odom" else 1e-12
-        if worst > tol:
-            failures.append("%s differs by %.3g between the runs" % (key, worst))
-        if key in ("wind", "elevation") and len(values) < len(common) // 2:
-            failures.append("%s hardly varies: gusts or waves are not on" % key)
+    pairs = [("real-time factor 1 vs 0", a, b, ("wind", "current", "elevation", "odom")),
+             ("sent ahead vs not", b, c, ("wind", "current", "odom"))]
+    for what, x, y, keys in pairs:
+        for key in keys:
+            common = sorted(set(x[key]) & set(y[key]), key=int)
+            if len(common) < 0.9 * duration / 0.01:
+                failures.append("%s, %s: only %d common stamps" % (what, key, len(common)))
+            worst = 0.0
+            for s in common:
+                worst = max([worst] + [abs(p - q) for p, q in zip(flat(x[key][s]), flat(y[key][s]))])
+            values = {json.dumps(x[key][s]) for s in common}
+            print("test_environment_determinism: %s: %s: %d common stamps, %d distinct values, max difference "
+                  "%.3g" % (what, key, len(common), len(values), worst))
+            tol = 0.0 if key == "odom" else 1e-12
+            if worst > tol:
+                failures.append("%s: %s differs by %.3g between the runs" % (what, key, worst))
+            if key in ("wind", "current", "elevation") and len(values) < len(common) // 2:
+                failures.append("%s hardly varies: gusts, current variation or waves are not on" % key)
     if failures:
         print("FAILED: " + "; ".join(failures))
         return 1

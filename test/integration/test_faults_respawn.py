@@ -2,7 +2,8 @@
 """rostest (faults_respawn.test): peers of the dynamics node die and come back in the middle of
 a lockstep run at real-time factor 1 with ~lockstep_timeout 0.3 s.
 (1) actuator_node is killed (SIGKILL: a crash, it stays registered) and started again 1 s
-later; (2) environment_node is shut down (rosnode kill: its publishers go) and started again.
+later; (2) environment_node is shut down (rosnode kill: its publishers go) and started again (the
+actuator node, which waits for its wind, falls silent one exchange later: its outage is counted).
 In each outage the dynamics node waits for the missing inputs once, warns once and steps on at
 its real-time factor, holding their last values (not one step per timeout); when the peer
 answers again lockstep resumes: every odometry stamp is answered by it again. The restarted
@@ -169,12 +170,13 @@ class Faults(unittest.TestCase):
     def test_2_environment_node_shutdown_and_respawn(self):
         inputs = ["disturbance_wrench", "current"]
         # The actuator node waits for the wind of each stamp (lockstep_environment): it falls
-        # silent with the environment and comes back after it.
+        # silent with the environment and comes back after it. It has the wind of the next
+        # exchange already (sent ahead), so it falls silent one exchange after the environment:
+        # a second outage within the warning's throttle period, counted but not printed.
         w_kill, s_kill, w_back, s_back = self.outage(lambda: rosnode.kill_nodes([NS + "/environment_node"]),
                                                      "environment_node", inputs)
         u.wait_for(lambda: self.diag["actuator_wrench absent"] == "false", 20, "actuator_wrench back")
-        self.check_outage("environment_node shut down", w_kill, s_kill, w_back, s_back,
-                          inputs + ["actuator_wrench"])
+        self.check_outage("environment_node shut down", w_kill, s_kill, w_back, s_back, inputs)
         n = self.check_lockstep(inputs + ["actuator_wrench"])
         print("[ measured ] after the environment's return: %d odometry stamps in a row answered by every input; "
               "outages %s" % (n, {k: self.diag[k + " outages"] for k in inputs + ["actuator_wrench"]}))

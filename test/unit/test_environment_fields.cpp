@@ -99,6 +99,31 @@ TEST(EnvironmentFields, SameSeedSameValuesAtAnyStepSize) {
   EXPECT_GT(differs, 0.1) << "another seed must give another wind";
 }
 
+TEST(EnvironmentFields, WindAndCurrentDependOnTimeAlone) {
+  // The environment node sends fluids(t) one lockstep exchange ahead of the odometry of t: it
+  // must be what sample() gives at t for any state, bit for bit, and without loads.
+  const auto model = test_support::otterModel();
+  const Environment env(stormyParams(5), *model);
+  const Vec6 slow = (Vec6() << 0.5, 0.0, 0, 0, 0, 0.0).finished();
+  const Vec6 fast = (Vec6() << 4.0, -0.7, 0.1, 0.02, -0.03, 0.3).finished();
+  size_t distinct = 0;
+  Vec3 previous = Vec3::Zero();
+  for (long k = 0; k <= 20000; k += 13) {
+    const double t = k * 0.01;
+    const EnvironmentSample f = env.fluids(t);
+    for (const auto& s : {env.sample(t, 3.0, -2.0, 0.3, slow), env.sample(t, -150.0, 80.0, -2.5, fast)}) {
+      ASSERT_EQ(f.wind_ned, s.wind_ned) << t;
+      ASSERT_EQ(f.wind_hull_ned, s.wind_hull_ned) << t;
+      ASSERT_EQ(f.current_ned, s.current_ned) << t;
+    }
+    EXPECT_EQ(f.wind_on_hull, Vec6::Zero());
+    EXPECT_EQ(f.waves, Vec6::Zero());
+    distinct += f.wind_ned != previous;
+    previous = f.wind_ned;
+  }
+  EXPECT_GT(distinct, 1000u) << "gusts are on: the wind must vary";
+}
+
 TEST(EnvironmentFields, GustSeriesHasTheNorsokSpectrum) {
   WindParams w;
   w.speed = 10.0;

@@ -33,6 +33,10 @@ class Environment {
   Environment(const EnvironmentParams& params, const VesselModel& vessel);
   /// \brief At time t [s] for the CO at (north, east) [m], heading psi [rad], velocity nu.
   EnvironmentSample sample(double t, double north, double east, double psi, const Vec6& nu) const;
+  /// \brief The wind (both heights) and the current at time t [s], which depend on time alone:
+  /// sample() without the loads and the elevation (those stay zero). The environment node sends
+  /// them one lockstep exchange ahead with it.
+  EnvironmentSample fluids(double t) const;
   /// \brief Height of the published wind: the sail's centre of effort, or for a vessel
   /// without a sail the hull's lateral centroid (1 m without windage data) [m].
   double windHeight() const { return wind_height_; }
