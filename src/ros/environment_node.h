@@ -3,6 +3,8 @@
 /// every accepted odometry message at stamp t with `wind` (true wind at the sail's height) and
 /// `current` (both world ENU), `disturbance_wrench` (wind on the hull plus wave loads, base_link
 /// FLU) and its two parts, and `waves` (SeaState), all stamped t: the lockstep contract of §5.
+/// With ~lockstep_send_ahead the wind and current of the next stamp go out with that answer
+/// instead (they depend on time alone), so that their receivers need not wait for this node.
 /// Everything is a pure function of sim time and the seeds (model::Environment). Markers at a
 /// lower rate; the mean wind, current and sea state can be changed with dynamic_reconfigure.
 #pragma once
