@@ -12,7 +12,8 @@ Checks, and exits non-zero if one fails:
     they were taken more than growth;
   - the bag holds every message: per topic answered at each exchange (odom, accel,
     actuator_wrench, actuator_state, disturbance_wrench, current, wind, waves) exactly
-    duration / exchange + 1, forces at 20 Hz; /clock (at most ~clock_max_rate per wall
+    duration / exchange + 1 (wind and current one more: the environment node sends them one
+    exchange ahead), forces at 20 Hz; /clock (at most ~clock_max_rate per wall
     second) as many as the dynamics node's last line says it published;
   - no drift of sim time against step count: the odometry stamps are exactly k x exchange
     for k = 0..N, and the dynamics node's last line gives steps x step = duration.
@@ -36,6 +37,7 @@ NAMES = ("dynamics_node", "actuator_node", "environment_nod", "sensor_node", "au
 PER_EXCHANGE = ("/catamaran/odom", "/catamaran/accel", "/catamaran/actuator_wrench",
                 "/catamaran/actuator_state", "/catamaran/disturbance_wrench", "/catamaran/current",
                 "/catamaran/wind", "/catamaran/waves")
+SENT_AHEAD = ("/catamaran/current", "/catamaran/wind")
 
 
 def trend_growth(samples):
@@ -157,7 +159,9 @@ def main():
                 k += 1
     print("soak: %d bag files, %.2f GB" % (len(files), sum(os.path.getsize(f) for f in files) / 1e9))
     clocks = re.findall(r"dynamics_node: done: .*/clock messages (\d+)", text)
-    expected = [(t, n) for t in PER_EXCHANGE + ("/catamaran/forces",)]
+    # The environment node sends the wind and current of the next exchange with each answer
+    # (environment_ahead): one of each beyond the end.
+    expected = [(t, n + (1 if t in SENT_AHEAD else 0)) for t in PER_EXCHANGE + ("/catamaran/forces",)]
     expected.append(("/clock", int(clocks[-1]) if clocks else -1))
     for t, want in expected:
         print("soak: %-32s %9d messages (expected %d)" % (t, counts.get(t, 0), want))
