@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest node (environment_record.test): once every node is connected, un-pauses the dynamics
 node, records wind, current, wave elevation and odometry by stamp until sim time reaches
-~duration and writes them to ~out as JSON (floats as repr: lossless)."""
+~duration and writes them to ~out as JSON (floats as repr: lossless), with the environment
+node's count of wind and current sent ahead from its first diagnostics after the end."""
 import json
 import os
 import sys
@@ -11,6 +12,7 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Vector3Stamped
 from nav_msgs.msg import Odometry
 from std_srvs.srv import SetBool
@@ -44,6 +46,14 @@ class RecordEnvironment(unittest.TestCase):
         for topic, typ, value in subs:
             name = "elevation" if topic == "waves" else topic
             rospy.Subscriber(NS + "/" + topic, typ, keep(name, value), queue_size=None, tcp_nodelay=True)
+        sent_ahead = []  # the environment node's "wind and current sent ahead", newest last
+
+        def on_diagnostics(m):
+            for st in m.status:
+                if st.name.startswith(NS + "/environment_node"):
+                    sent_ahead.extend(int(v.value) for v in st.values if v.key == "wind and current sent ahead")
+
+        rospy.Subscriber("/diagnostics", DiagnosticArray, on_diagnostics, queue_size=10)
         master = rosgraph.Master("/record_environment")
 
         def connected():
@@ -62,6 +72,10 @@ class RecordEnvironment(unittest.TestCase):
         snapshot = {k: dict(v) for k, v in data.items()}
         for k, v in snapshot.items():
             self.assertGreater(len(v), 0.9 * duration / 0.01, "%s: too few messages" % k)
+        # The environment node's diagnostics come once a wall second: one after the end.
+        seen = len(sent_ahead)
+        u.wait_for(lambda: len(sent_ahead) > seen, 10, "the environment node's diagnostics")
+        snapshot["sent_ahead"] = sent_ahead[-1]
         with open(out, "w") as f:
             json.dump(snapshot, f)
 

@@ -7,7 +7,8 @@ identical too (the actuator node uses the wind and current of the odometry's own
 lockstep). A third run as fast as possible with environment_ahead:=false (the environment
 node sends the wind and current with its answer to each odometry, not one exchange ahead)
 must give the same odometry, bit for bit: the dynamics and actuator nodes use the values of
-each stamp at that stamp, however early they came."""
+each stamp at that stamp, however early they came. The environment node's diagnostics must
+show the first run sent them ahead at every step and the third never."""
 import json
 import os
 import shutil
@@ -41,6 +42,12 @@ def main():
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     failures = []
+    steps = int(round(duration / 0.01))
+    print("test_environment_determinism: wind and current sent ahead: %d (environment_ahead:=true, %d steps), "
+          "%d (false)" % (b["sent_ahead"], steps, c["sent_ahead"]))
+    if b["sent_ahead"] < steps or c["sent_ahead"] != 0:
+        failures.append("wind and current sent ahead %d times with environment_ahead, %d without (expected at "
+                        "least %d and 0)" % (b["sent_ahead"], c["sent_ahead"], steps))
     pairs = [("real-time factor 1 vs 0", a, b, ("wind", "current", "elevation", "odom")),
              ("sent ahead vs not", b, c, ("wind", "current", "odom"))]
     for what, x, y, keys in pairs:
