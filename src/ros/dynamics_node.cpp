@@ -436,14 +436,20 @@ bool DynamicsNode::waitForLockstepInputs() {
     }
   countNotWaited();
   if (gone.empty()) return true;
-  // One line per outage; outages that follow each other within the throttle period (a peer
-  // slower than lockstep_timeout) are counted in the diagnostics, not printed.
+  // One line per outage. Outages of an input that follow each other within the throttle
+  // period (a peer slower than lockstep_timeout) are counted in the diagnostics, not printed;
+  // another input's outage is (the actuator node falls silent one exchange after a hung
+  // environment node, whose wind it had ahead).
   const ros::WallTime now = ros::WallTime::now();
-  const bool warn = last_outage_warn_wall_.isZero() || (now - last_outage_warn_wall_).toSec() >= kWarnPeriod;
-  for (HeldInput* in : gone) in->outage_warned = warn;
+  bool warn = false;
+  for (const HeldInput* in : gone)
+    warn = warn || in->last_outage_warn_wall.isZero() || (now - in->last_outage_warn_wall).toSec() >= kWarnPeriod;
+  for (HeldInput* in : gone) {
+    in->outage_warned = warn;
+    if (warn) in->last_outage_warn_wall = now;
+  }
   last_problem_ = "lockstep: absent since t = " + std::to_string(t.toSec()) + " s: " + why;
   if (!warn) return true;
-  last_outage_warn_wall_ = now;
   ROS_WARN("%s: lockstep: %s absent at t = %.3f s (%s); holding the last value and stepping on without "
            "waiting for it until it answers again (warned once per outage)",
            name_.c_str(), namesOf(gone).c_str(), t.toSec(), why.c_str());

@@ -57,6 +57,7 @@ struct HeldInput {
   unsigned long returns = 0;                ///< times it answered again after an outage
   unsigned long not_waited = 0;             ///< odometry messages not waited for (absent)
   bool outage_warned = false;               ///< the current outage was logged (throttle)
+  ros::WallTime last_outage_warn_wall{};    ///< when an outage of it was last logged
   ros::Subscriber subscriber;               ///< its subscription (publishers connected to it)
 };
 
@@ -197,7 +198,6 @@ class DynamicsNode {
   double achieved_rate_ = 0.0, achieved_rtf_ = 0.0;
   LatenessHistogram pacing_;        ///< paced runs: how late each step's wake-up came [s]
   ros::WallTime last_warn_wall_;
-  ros::WallTime last_outage_warn_wall_;  ///< lockstep outage warnings, throttled in wall time
   model::CapsizeDetector capsize_;
 
   ros::Publisher odom_pub_, accel_pub_, forces_pub_, clock_pub_, diag_pub_;

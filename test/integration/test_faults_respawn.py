@@ -3,7 +3,7 @@
 a lockstep run at real-time factor 1 with ~lockstep_timeout 0.3 s.
 (1) actuator_node is killed (SIGKILL: a crash, it stays registered) and started again 1 s
 later; (2) environment_node is shut down (rosnode kill: its publishers go) and started again (the
-actuator node, which waits for its wind, falls silent one exchange later: its outage is counted).
+actuator node, which waits for its wind, falls silent one exchange later: a second WARN).
 In each outage the dynamics node waits for the missing inputs once, warns once and steps on at
 its real-time factor, holding their last values (not one step per timeout); when the peer
 answers again lockstep resumes: every odometry stamp is answered by it again. The restarted
@@ -110,7 +110,8 @@ class Faults(unittest.TestCase):
         u.wait_for(back, 10, "the diagnostics to show %s back" % ", ".join(inputs))
         return w_kill, s_kill, w_back, s_back
 
-    def check_outage(self, what, w_kill, s_kill, w_back, s_back, inputs):
+    def check_outage(self, what, w_kill, s_kill, w_back, s_back, inputs, later=()):
+        """`inputs` go absent together, in one WARN; `later` ones (silent because of them) in one more."""
         wall = w_back - w_kill
         # Sim time during the outage, from the odometry that arrived in it.
         during = [m.header.stamp.to_sec() for w, m in self.since("odom", w_kill) if w <= w_back]
@@ -122,11 +123,14 @@ class Faults(unittest.TestCase):
               "expected; a crawl of one step per %.1f s timeout: %.3f s); %d WARN and %d INFO lines from the "
               "dynamics node: %s" % (what, wall, advanced, wall, TIMEOUT, crawl, len(warns), len(infos),
                                      " | ".join(m.msg for m in warns + infos)))
-        self.assertEqual(len(warns), 1, "one warning per outage")
+        self.assertEqual(len(warns), 1 + (1 if later else 0), "one warning per outage")
         for k in inputs:
             self.assertIn(k, warns[0].msg)
+        for k in later:
+            self.assertIn(k, warns[1].msg)
+            self.assertNotIn(k, warns[0].msg)
         self.assertGreaterEqual(len(infos), 1, "the return is logged")
-        self.assertLessEqual(len(infos), len(inputs))
+        self.assertLessEqual(len(infos), len(inputs) + len(later))
         # At real-time factor 1 sim time keeps pace with the wall clock, but for the one timeout.
         self.assertGreater(advanced, 0.8 * (wall - TIMEOUT) - 0.1)
         self.assertGreater(advanced, 20 * crawl)
@@ -172,11 +176,12 @@ class Faults(unittest.TestCase):
         # The actuator node waits for the wind of each stamp (lockstep_environment): it falls
         # silent with the environment and comes back after it. It has the wind of the next
         # exchange already (sent ahead), so it falls silent one exchange after the environment:
-        # a second outage within the warning's throttle period, counted but not printed.
+        # a second outage, in a second WARN.
         w_kill, s_kill, w_back, s_back = self.outage(lambda: rosnode.kill_nodes([NS + "/environment_node"]),
                                                      "environment_node", inputs)
         u.wait_for(lambda: self.diag["actuator_wrench absent"] == "false", 20, "actuator_wrench back")
-        self.check_outage("environment_node shut down", w_kill, s_kill, w_back, s_back, inputs)
+        self.check_outage("environment_node shut down", w_kill, s_kill, w_back, s_back, inputs,
+                          later=["actuator_wrench"])
         n = self.check_lockstep(inputs + ["actuator_wrench"])
         print("[ measured ] after the environment's return: %d odometry stamps in a row answered by every input; "
               "outages %s" % (n, {k: self.diag[k + " outages"] for k in inputs + ["actuator_wrench"]}))
