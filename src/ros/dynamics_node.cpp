@@ -202,26 +202,24 @@ std::string DynamicsNode::stampProblem(const ros::Time& stamp, const ros::Time& 
 void DynamicsNode::onWrench(HeldInput& in, const geometry_msgs::WrenchStamped::ConstPtr& msg) {
   const std::string problem = wrenchProblem(*msg, base_frame_);
   if (!problem.empty()) return reject(in, problem + "; holding the last one");
-  if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
-  const model::Vec6 value = wrenchMsgToFrd(msg->wrench);
-  if (keepAhead(in, msg->header.stamp, value)) return;
-  in.value = value;
-  in.stamp = msg->header.stamp;
-  in.received = true;
-  stepOnArrival();
+  accept(in, msg->header.stamp, wrenchMsgToFrd(msg->wrench));
 }
 
 void DynamicsNode::onCurrent(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
   HeldInput& in = current_;
   const std::string problem = vectorProblem(*msg, world_frame_, kMaxCurrentSpeed, "m/s");
   if (!problem.empty()) return reject(in, problem + "; holding the last one");
-  if (in.received && msg->header.stamp < in.stamp) return reject(in, stampProblem(msg->header.stamp, in.stamp));
   const Eigen::Vector3d ned = frames::enuToNed(fromMsg(msg->vector));
   model::Vec6 value = model::Vec6::Zero();
   value.head<2>() = ned.head<2>();  // the hull model takes the horizontal current only
-  if (keepAhead(in, msg->header.stamp, value)) return;
+  accept(in, msg->header.stamp, value);
+}
+
+void DynamicsNode::accept(HeldInput& in, const ros::Time& stamp, const model::Vec6& value) {
+  if (in.received && stamp < in.stamp) return reject(in, stampProblem(stamp, in.stamp));
+  if (keepAhead(in, stamp, value)) return;
   in.value = value;
-  in.stamp = msg->header.stamp;
+  in.stamp = stamp;
   in.received = true;
   stepOnArrival();
 }

@@ -101,6 +101,9 @@ class DynamicsNode {
   bool waitedFor(const HeldInput* in) const { return in->required_in_lockstep && !in->absent; }
   bool arrived(const HeldInput* in) const { return !waitedFor(in) || (in->received && in->stamp == simTime()); }
   bool lockstepInputsArrived() const;
+  /// \brief A valid wrench or current of `stamp`: refused if older than the held one, kept
+  /// ahead (keepAhead), or held, and then the exchange may step (stepOnArrival).
+  void accept(HeldInput& in, const ros::Time& stamp, const model::Vec6& value);
   /// \brief Lockstep: a value stamped after the present step is kept in `in.ahead` (true)
   /// rather than held at once (false: hold it).
   bool keepAhead(HeldInput& in, const ros::Time& stamp, const model::Vec6& value);

@@ -259,7 +259,7 @@ void EnvironmentNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   last_ = env_->sample(t.toSec(), b.north, b.east, b.psi, b.nu);
   // The wind and current of t went out with the last answer if it sent them ahead for t; an
   // odometry answered before (a re-send at start-up: a peer may have missed them) gets them again.
-  const bool sent = send_ahead_ && !ahead_stamp_.isZero() && t == ahead_stamp_;
+  const bool sent = !ahead_stamp_.isZero() && t == ahead_stamp_;  // set only with send_ahead_
   publish(t, b, last_, !sent);
   if (send_ahead_ && have_odom_ && t > odom_time_) odom_spacing_ = t - odom_time_;
   ++answered_;
