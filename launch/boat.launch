@@ -40,6 +40,8 @@
        doc="the autopilot's marks (rosparam file: marks, mark_radius)"/>
   <arg name="autopilot_exit_when_done" default="false" doc="true: the autopilot (required) ends the launch at the finish"/>
   <arg name="control_period" default="0.1" doc="the autopilot's control period [s]"/>
+  <arg name="command_delay" default="false"
+       doc="lockstep with the autopilot: its cmd of a tick takes effect at the first odometry after the tick, as in real time, instead of at the tick's own (the autopilot then answers beside the next exchange)"/>
   <!-- With the autopilot in lockstep the actuator node waits for its cmd at every control tick,
        and the dynamics node waits longer for the start-up of the chain sensors -> autopilot. -->
   <arg name="lockstep_autopilot" value="$(eval arg('autopilot') and arg('lockstep'))"/>
@@ -58,6 +60,8 @@
        all of a step's messages before their receivers run, instead of giving up the CPU at each
        message (BENCHMARKS.md, issue 7). Paced runs keep the normal policy, for latency. -->
   <arg name="node_prefix" value="$(eval 'chrt --batch 0' if arg('batch_scheduling') else '')"/>
+  <arg name="autopilot_prefix" default=""
+       doc="launch-prefix of autopilot_node (a debugger, or bash -c 'sleep 3; exec &quot;$0&quot; &quot;$@&quot;' to start it late)"/>
   <!-- With a longer exchange the state (odometry) comes at 1 / exchange_period: the sensors
        sample it at that rate at most. -->
   <arg name="exchanging" value="$(eval arg('lockstep') and float(arg('exchange_period')) > 0.0)"/>
@@ -93,6 +97,7 @@
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="lockstep_environment" value="$(arg lockstep_environment)"/>
       <param if="$(arg lockstep_autopilot)" name="lockstep_command_period" value="$(arg control_period)"/>
+      <param if="$(arg lockstep_autopilot)" name="lockstep_command_delay" value="$(arg command_delay)"/>
       <param name="frame_prefix" value="$(arg ns)/"/>
     </group>
     <group if="$(arg environment)" ns="environment_node">
@@ -140,7 +145,7 @@
       <node if="$(arg environment)" name="environment_node" pkg="catamaran_sim" type="environment_node"
             output="screen" launch-prefix="$(arg node_prefix)"/>
       <node if="$(arg autopilot)" name="autopilot_node" pkg="catamaran_sim" type="autopilot_node" output="screen"
-            required="$(arg autopilot_exit_when_done)" launch-prefix="$(arg node_prefix)"/>
+            required="$(arg autopilot_exit_when_done)" launch-prefix="$(arg node_prefix) $(arg autopilot_prefix)"/>
       <node if="$(arg sensors)" name="sensor_node" pkg="catamaran_sim" type="sensor_node" output="screen"
             launch-prefix="$(arg node_prefix)"/>
     </group>

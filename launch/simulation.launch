@@ -26,6 +26,10 @@
   <arg name="record_chunk_kb" default="768" doc="bag chunk size [kB], [1, 1048576]: the recorder holds one chunk in memory, and keeps about 2 kB of index per chunk written until the file closes (the 24-hour soak uses 4096, split at 512 MB)"/>
   <arg name="record_split_mb" default="0" doc="with record:=true, a new bag file once the last holds this many MB, [0, 1048576]; 0: one file. As rosbag record --split: bag run.bag is written as run_0.bag, run_1.bag, ...; closing a file frees its chunk index, so the recorder's memory stays flat however long the run"/>
   <arg name="step" default="0.01" doc="integration step [s]"/>
+  <arg name="autopilot_prefix" default=""
+       doc="launch-prefix of autopilot_node (a debugger, or bash -c 'sleep 3; exec &quot;$0&quot; &quot;$@&quot;' to start it late)"/>
+  <arg name="command_delay" default="false"
+       doc="lockstep with autopilot:=true: the autopilot's cmd of a tick takes effect at the first odometry after the tick, as in real time, instead of at the tick's own; the autopilot then answers beside the next exchange"/>
   <arg name="environment_ahead" default="true"
        doc="lockstep: the environment node sends the wind and current of the next exchange with each answer, so that the actuator and sensor nodes need not wait for it (they match them by stamp; false for receivers of your own that take the latest)"/>
   <arg name="nodelets" default="false" doc="true: the nodes run as nodelets of one process (zero-copy messages)"/>
@@ -72,6 +76,8 @@
     <arg name="step" value="$(arg step)"/>
     <arg name="exchange_period" value="$(arg exchange_period)"/>
     <arg name="environment_ahead" value="$(arg environment_ahead)"/>
+    <arg name="command_delay" value="$(arg command_delay)"/>
+    <arg name="autopilot_prefix" value="$(arg autopilot_prefix)"/>
     <arg name="cpu_wake_latency_us" value="$(arg cpu_wake_latency_us)"/>
     <arg name="clock_max_rate" value="$(arg clock_max_rate)"/>
     <arg name="realtime_priority" value="$(arg realtime_priority)"/>

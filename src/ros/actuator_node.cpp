@@ -56,6 +56,7 @@ bool ActuatorNode::readParams() {
   lockstep_environment_ = r.boolean("lockstep_environment", false);
   const double command_period = r.number("lockstep_command_period", 0.0, 0.0, 3600.0, "s");
   command_period_ns_ = std::llround(command_period * 1e9);
+  command_delay_ = r.boolean("lockstep_command_delay", false);
   propellers_enabled_ = r.boolean("propellers_enabled", false);
   // joint_states feed robot_state_publisher, which asks the master for tf_prefix at every
   // message: at every odometry of a fast lockstep run it kept the master 40 % busy. So this
@@ -243,34 +244,56 @@ bool ActuatorNode::isCommandTick(const ros::Time& t) const {
   return command_period_ns_ > 0 && static_cast<int64_t>(t.toNSec()) % command_period_ns_ == 0;
 }
 
+bool ActuatorNode::dueTick(const ros::Time& t, ros::Time* tick) const {
+  if (command_period_ns_ <= 0) return false;
+  if (!command_delay_) {
+    *tick = t;
+    return isCommandTick(t);
+  }
+  // The first odometry waits for the cmd of its own stamp (taking it into force at the next),
+  // so that a lockstep start-up re-sends it until the autopilot has answered: every node of
+  // the loop is then connected before the run goes on.
+  *tick = t;
+  if (!have_odom_) return isCommandTick(t);
+  // Else the last tick before t, if no odometry after it has been processed yet.
+  const int64_t ns = static_cast<int64_t>(t.toNSec());
+  if (ns <= 0) return false;
+  tick->fromNSec(static_cast<uint64_t>((ns - 1) / command_period_ns_ * command_period_ns_));
+  return *tick >= odom_time_;
+}
+
 void ActuatorNode::processPending() {
   while (!pending_.empty()) {
     const ros::Time t = pending_.front()->header.stamp;
-    if (isCommandTick(t) && command_at_.find(t) == command_at_.end()) {
+    ros::Time tick;
+    if (dueTick(t, &tick) && command_at_.find(tick) == command_at_.end()) {
       // Wait for the command of this tick, unless a later one has arrived (this one skipped),
       // or the command source is silent: the odometry has run on past this tick by more than
       // command_timeout (the dynamics node stopped waiting for this node), so no command is
       // coming and the failsafe is due; then no tick waits until a command arrives again.
-      const bool later = !command_at_.empty() && command_at_.rbegin()->first > t;
+      const bool later = !command_at_.empty() && command_at_.rbegin()->first > tick;
       if (!later && !commands_silent_) {
-        if (!(pending_.back()->header.stamp - t > ros::Duration(command_timeout_))) return;
+        if (!(pending_.back()->header.stamp - tick > ros::Duration(command_timeout_))) return;
         commands_silent_ = true;
         ++silences_;
-        last_problem_ = "lockstep: no cmd for the tick at " + std::to_string(t.toSec()) + " s";
+        last_problem_ = "lockstep: no cmd for the tick at " + std::to_string(tick.toSec()) + " s";
         ROS_WARN("%s: lockstep: no cmd for the tick at t = %.3f s while the odometry ran on to %.3f s (more than "
                  "command_timeout %s s): the command source is silent; not waiting for cmd until one arrives",
-                 name_.c_str(), t.toSec(), pending_.back()->header.stamp.toSec(), formatNumber(command_timeout_).c_str());
+                 name_.c_str(), tick.toSec(), pending_.back()->header.stamp.toSec(),
+                 formatNumber(command_timeout_).c_str());
       }
       ++command_missed_;
       if (!commands_silent_) {
-        last_problem_ = "lockstep: no cmd stamped " + std::to_string(t.toSec()) + " s";
+        last_problem_ = "lockstep: no cmd stamped " + std::to_string(tick.toSec()) + " s";
         if (warn_missed_.due())
           ROS_WARN("%s: %s; holding the last one (%lu so far)", name_.c_str(), last_problem_.c_str(), command_missed_);
       }
     }
-    // Every buffered command up to t takes effect now, in stamp order (the newest wins).
+    // Every buffered command up to t (before t, with the delay) takes effect now, in stamp
+    // order (the newest wins).
     auto first = have_applied_ ? command_at_.upper_bound(command_applied_) : command_at_.begin();
-    for (auto it = first; it != command_at_.end() && it->first <= t; ++it) {
+    const auto due = [this, &t](const ros::Time& stamp) { return command_delay_ ? stamp < t : stamp <= t; };
+    for (auto it = first; it != command_at_.end() && due(it->first); ++it) {
       command_applied_ = it->first;
       have_applied_ = true;
       if (!it->second.first) continue;  // rejected: the last valid command holds

@@ -10,7 +10,10 @@
 /// the wind and the current stamped t_k have arrived, so that a lockstep run is deterministic.
 /// With ~lockstep and ~lockstep_command_period P > 0 (an autopilot in the loop), an odometry
 /// stamped a multiple of P is processed only once a cmd stamped the same has arrived; buffered
-/// commands take effect at the first odometry at or after their stamp.
+/// commands take effect at the first odometry at or after their stamp. With
+/// ~lockstep_command_delay as well, a cmd takes effect at the first odometry after its stamp,
+/// as it does in real time, and that odometry is the one that waits for it: the autopilot's
+/// answer then overlaps the next exchange instead of lengthening this one.
 #pragma once
 
 #include <ros/ros.h>
@@ -71,6 +74,9 @@ class ActuatorNode {
   void applyCommand(const ActuatorTargets& c);
   /// \brief True if stamp t is a multiple of ~lockstep_command_period (within 1 ns).
   bool isCommandTick(const ros::Time& t) const;
+  /// \brief The tick whose cmd the odometry stamped t waits for, if any: t itself if it is a
+  /// tick; with command_delay_ the last tick before t, if t is the first odometry after it.
+  bool dueTick(const ros::Time& t, ros::Time* tick) const;
   bool lockstepBuffered() const { return lockstep_ && (lockstep_environment_ || command_period_ns_ > 0); }
   void onFluid(bool water, const geometry_msgs::Vector3Stamped::ConstPtr& msg);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
@@ -100,6 +106,7 @@ class ActuatorNode {
   bool lockstep_ = false;
   bool lockstep_environment_ = false;  ///< with lockstep_: wait for wind and current stamped t_k
   int64_t command_period_ns_ = 0;    ///< with lockstep_: wait for the cmd at multiples of this [ns]
+  bool command_delay_ = false;       ///< with command_period_ns_: a cmd takes effect after its stamp
   bool propellers_enabled_ = false;
   std::string world_frame_, base_frame_;
 

@@ -133,6 +133,7 @@ void AutopilotNode::setupRos() {
       "gps/fix", q,
       [this](const auto& m) {
         if (rejected("gps/fix", navSatFixProblem(*m, gps_frame_))) return;
+        if (have_fix_msg_ && m->header.stamp == newest_fix_) return;  // a repeat (lockstep start-up)
         fixes_.push_back(m);
         bounded(fixes_);
         newest_fix_ = m->header.stamp;
@@ -144,6 +145,7 @@ void AutopilotNode::setupRos() {
       "gps/vel", q,
       [this](const auto& m) {
         if (rejected("gps/vel", twistProblem(*m, world_frame_))) return;
+        if (have_vel_msg_ && m->header.stamp == newest_vel_) return;  // a repeat (lockstep start-up)
         vels_.push_back(m);
         bounded(vels_);
         newest_vel_ = m->header.stamp;
@@ -155,6 +157,7 @@ void AutopilotNode::setupRos() {
       "wind_sensor", q,
       [this](const auto& m) {
         if (rejected("wind_sensor", vectorProblem(*m, wind_sensor_frame_, kMaxWindSpeed, "m/s"))) return;
+        if (have_wind_msg_ && m->header.stamp == newest_wind_) return;  // a repeat (lockstep start-up)
         winds_.push_back(m);
         bounded(winds_);
         newest_wind_ = m->header.stamp;

@@ -235,11 +235,15 @@ void SensorNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 
 void SensorNode::processOdom(const nav_msgs::Odometry& msg) {
   const ros::Time t = msg.header.stamp;
-  if (have_odom_ && t == odom_time_) return;  // a lockstep re-send of the same state
+  if (have_odom_ && t == odom_time_) {  // a lockstep re-send of the same state
+    if (lockstep_) resendSamples();
+    return;
+  }
   if (have_odom_ && t < odom_time_)
     ROS_WARN("%s: odometry went back in time from %.3f s to %.3f s", name_.c_str(), odom_time_.toSec(), t.toSec());
   have_odom_ = true;
   odom_time_ = t;
+  kept_ = KeptSamples();
   SensorTruth s = held_;
   s.stamp = t;
   const auto& pp = msg.pose.pose;

@@ -27,7 +27,10 @@
 
 #include <ros/ros.h>
 #include <geometry_msgs/AccelStamped.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/Vector3Stamped.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <nav_msgs/Odometry.h>
 
 #include <Eigen/Geometry>
@@ -99,6 +102,11 @@ class SensorNode {
   void publishImu(const SensorTruth& s, uint64_t n);
   void publishGps(const SensorTruth& s, uint64_t n);
   void publishWind(const SensorTruth& s, uint64_t n);
+  /// \brief lockstep: publishes `m`, and keeps it in `kept` to be sent again on a re-send.
+  template <class M>
+  void publishKept(const ros::Publisher& pub, const M& m, boost::shared_ptr<const M>* kept);
+  /// \brief lockstep: the samples of the last stamp again (its odometry was re-sent).
+  void resendSamples();
   void publishDiagnostics();
 
   ros::NodeHandle nh_, pnh_;
@@ -131,6 +139,17 @@ class SensorNode {
   // state and statistics
   bool have_odom_ = false;
   ros::Time odom_time_;
+  /// lockstep: the samples published at odom_time_. A start-up re-sends its first odometry
+  /// until every input of the dynamics node has answered; each re-send sends these again, so
+  /// that a subscriber that connected after them (the autopilot, which must answer that stamp)
+  /// gets them too.
+  struct KeptSamples {
+    boost::shared_ptr<const sensor_msgs::Imu> imu;
+    boost::shared_ptr<const sensor_msgs::NavSatFix> fix;
+    boost::shared_ptr<const geometry_msgs::TwistStamped> vel;
+    boost::shared_ptr<const geometry_msgs::Vector3Stamped> wind;
+  } kept_;
+  unsigned long samples_resent_ = 0;  ///< odometry re-sends answered with the kept samples
   unsigned long odom_rejected_ = 0, accel_rejected_ = 0, wind_rejected_ = 0, imu_without_accel_ = 0;
   std::string last_problem_;
   SensorWarnThrottle warn_input_, warn_missed_;

@@ -27,6 +27,24 @@ Eigen::Vector3d draw(std::array<model::NoiseChannel, 3>& ch, uint64_t n) {
 }
 }  // namespace
 
+template <class M>
+void SensorNode::publishKept(const ros::Publisher& pub, const M& m, boost::shared_ptr<const M>* kept) {
+  if (!lockstep_) return publishShared(pub, m);
+  *kept = boost::make_shared<const M>(m);
+  if (pub.getNumSubscribers() > 0) pub.publish(*kept);
+}
+
+void SensorNode::resendSamples() {
+  const auto again = [](const ros::Publisher& pub, const auto& kept) {
+    if (kept && pub.getNumSubscribers() > 0) pub.publish(kept);
+  };
+  again(imu_pub_, kept_.imu);
+  again(fix_pub_, kept_.fix);
+  again(vel_pub_, kept_.vel);
+  again(wind_pub_, kept_.wind);
+  ++samples_resent_;
+}
+
 void SensorNode::publishImu(const SensorTruth& s, uint64_t n) {
   if (!s.have_accel) {  // no acceleration yet: a specific force would be a guess
     ++imu_without_accel_;
@@ -58,7 +76,7 @@ void SensorNode::publishImu(const SensorTruth& s, uint64_t n) {
   diagonal(m.orientation_covariance, so, so, so);
   diagonal(m.angular_velocity_covariance, sg, sg, sg);
   diagonal(m.linear_acceleration_covariance, sa, sa, sa);
-  publishShared(imu_pub_, m);
+  publishKept(imu_pub_, m, &kept_.imu);
   ++imu_clock_.published;
 }
 
@@ -75,13 +93,13 @@ void SensorNode::publishGps(const SensorTruth& s, uint64_t n) {
   const double sh = gps_position_noise_[0].params().white_std, sv = gps_position_noise_[2].params().white_std;
   diagonal(fix.position_covariance, sh, sh, sv);  // ENU, as NavSatFix defines it
   fix.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
-  publishShared(fix_pub_, fix);
+  publishKept(fix_pub_, fix, &kept_.fix);
 
   geometry_msgs::TwistStamped vel;
   vel.header.stamp = s.stamp;
   vel.header.frame_id = world_frame_;  // ENU components, as a receiver's velocity over ground
   vel.twist.linear = toMsg(v);
-  publishShared(vel_pub_, vel);
+  publishKept(vel_pub_, vel, &kept_.vel);
   ++gps_clock_.published;
 }
 
@@ -97,7 +115,7 @@ void SensorNode::publishWind(const SensorTruth& s, uint64_t n) {
   m.header.stamp = s.stamp;
   m.header.frame_id = wind_frame_;
   m.vector = toMsg(Eigen::Vector3d(noisy * std::cos(angle), noisy * std::sin(angle), app.z()));
-  publishShared(wind_pub_, m);
+  publishKept(wind_pub_, m, &kept_.wind);
   ++wind_clock_.published;
 }
 
@@ -122,6 +140,7 @@ void SensorNode::publishDiagnostics() {
     addValue(s, c->name + " samples skipped (odometry gaps)", std::to_string(c->skipped));
   }
   addValue(s, "imu samples without accel", std::to_string(imu_without_accel_));
+  if (lockstep_) addValue(s, "samples sent again (start-up re-sends)", std::to_string(samples_resent_));
   addValue(s, "odom rejected", std::to_string(odom_rejected_));
   addValue(s, "accel rejected", std::to_string(accel_rejected_));
   addValue(s, "wind rejected", std::to_string(wind_rejected_));

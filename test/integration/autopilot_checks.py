@@ -6,7 +6,9 @@ actuator nodes are connected it un-pauses the lockstep simulation, then by ~mode
                 swings by more than 60 deg before mark 1), within COURSE_LIMIT s of sim time;
   heading_step: at t = STEP_AT s the heading setpoint steps by +90 deg (ROS yaw); the heading
                 settles within 5 deg in at most SETTLE_LIMIT s, overshoot at most 10 deg;
-  record:       the odometry by stamp until ~duration, written to ~out as JSON."""
+  record:       until ~duration, by stamp: the odometry, the cmd's rudder angle and the actual
+                rudder angle and failsafe flag of actuator_state; and the boat's warnings;
+                written to ~out as JSON."""
 import json
 import math
 import os
@@ -18,6 +20,7 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+from catamaran_sim.msg import ActuatorCommand, ActuatorState
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 from std_msgs.msg import Float64
@@ -45,7 +48,13 @@ class AutopilotChecks(unittest.TestCase):
     def setUp(self):
         self.odom = {}
         self.logs = []
+        self.warnings = []  # WARN and worse of the boat's nodes, in record mode
+        self.cmd, self.rudder = {}, {}  # stamp [ns] -> rudder_angle; -> [rudder_angle, failsafe]
         rospy.Subscriber(NS + "/odom", Odometry, self.on_odom, queue_size=None, tcp_nodelay=True)
+        if rospy.get_param("~mode") == "record":
+            rospy.Subscriber(NS + "/cmd", ActuatorCommand, self.on_cmd, queue_size=None, tcp_nodelay=True)
+            rospy.Subscriber(NS + "/actuator_state", ActuatorState, self.on_state, queue_size=None,
+                             tcp_nodelay=True)
         rospy.Subscriber("/rosout", Log, self.on_log, queue_size=None)
         master = rosgraph.Master(rospy.get_name())
 
@@ -56,9 +65,12 @@ class AutopilotChecks(unittest.TestCase):
 
             def has(topic, node):
                 return bool({NS + "/" + node, suite} & set(s.get(NS + "/" + topic, [])))
+            mine = rospy.get_name()  # this node's own subscriptions, in record mode
             return (all(has(t, "autopilot_node") for t in ("imu", "gps/fix", "gps/vel", "wind_sensor")) and
                     has("cmd", "actuator_node") and
-                    (len(s.get(NS + "/odom", [])) >= 4 or suite in s.get(NS + "/odom", [])))
+                    (len(s.get(NS + "/odom", [])) >= 4 or suite in s.get(NS + "/odom", [])) and
+                    (rospy.get_param("~mode") != "record" or
+                     all(mine in s.get(NS + "/" + t, []) for t in ("cmd", "actuator_state"))))
 
         u.wait_for(connected, 30, "the sensor, autopilot and actuator nodes to connect")
         time.sleep(1.0)  # let the TCP connections settle before the first step
@@ -69,9 +81,17 @@ class AutopilotChecks(unittest.TestCase):
     def on_odom(self, m):
         self.odom.setdefault(m.header.stamp.to_nsec(), m)
 
+    def on_cmd(self, m):
+        self.cmd.setdefault(m.header.stamp.to_nsec(), m.rudder_angle)
+
+    def on_state(self, m):
+        self.rudder.setdefault(m.header.stamp.to_nsec(), [m.rudder_angle, m.failsafe])
+
     def on_log(self, m):
         if "autopilot_node" in m.name:
             self.logs.append(m.msg)
+        if m.level >= Log.WARN and m.name.startswith(NS + "/"):
+            self.warnings.append("%s: %s" % (m.name, m.msg))
 
     def sim_time(self):
         return max(self.odom) * 1e-9 if self.odom else 0.0
@@ -139,12 +159,19 @@ class AutopilotChecks(unittest.TestCase):
         duration = float(rospy.get_param("~duration"))
         end = int(round(duration * 1e9))
         u.wait_for(lambda: end in self.odom, 10 * duration + 60, "odometry at t = %g s" % duration)
-        snapshot = {str(k): odom_values(m) for k, m in list(self.odom.items()) if k <= end}
+        # actuator_state answers the odometry; the cmd of the last tick comes after it.
+        u.wait_for(lambda: end in self.rudder and max(self.cmd, default=-1) >= end - 100_000_000, 30,
+                   "actuator_state and cmd up to t = %g s" % duration)
+        odom = {str(k): odom_values(m) for k, m in list(self.odom.items()) if k <= end}
         # One odometry message per exchange (lockstep exchange_period; 0 = every 0.01 s step).
         period_ns = int(round(float(rospy.get_param("~exchange_period", 0.0) or 0.01) * 1e9))
-        self.assertEqual(len(snapshot), end // period_ns + 1)
+        self.assertEqual(len(odom), end // period_ns + 1)
+        record = {"odom": odom,
+                  "cmd": {str(k): v for k, v in list(self.cmd.items()) if k <= end},
+                  "rudder": {str(k): v for k, v in list(self.rudder.items()) if k <= end},
+                  "warnings": list(self.warnings)}
         with open(rospy.get_param("~out"), "w") as f:
-            json.dump(snapshot, f)
+            json.dump(record, f)
 
 
 if __name__ == "__main__":
