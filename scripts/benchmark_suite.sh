@@ -5,7 +5,8 @@
 #     processes and as nodelets, exchanging every step and every 0.05 s; resident memory of each
 #     process at the end of the run;
 #     and, as processes, the same with cpu_wake_latency_us:=0 (the dynamics node holds a PM QoS
-#     request that keeps the CPUs awake: src/ros/cpu_wake_latency.h);
+#     request that keeps the CPUs awake: src/ros/cpu_wake_latency.h), and with command_delay:=true
+#     (the autopilot's cmd takes effect at the exchange after its tick, as in real time);
 #  2. in real time at 100 Hz (no lockstep), the odometry period seen by a C++ subscriber
 #     (bench/odom_period_probe.cpp): its deviation from 10 ms, median, 99th percentile and max;
 #     at the normal policy, and with realtime_priority:=50 (the dynamics node's stepping and
@@ -45,13 +46,13 @@ rss_of_nodes() {
 probe="$here/_build/devel/lib/catamaran_sim/odom_period_probe"
 [ -x "$probe" ] || "$here/scripts/build.sh" --target odom_period_probe >/dev/null
 
-run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s], $3 cpu_wake_latency_us
+run_suite() {  # $1 nodelets (true|false), $2 exchange_period [s], $3 cpu_wake_latency_us, $4 command_delay
   local log rss=""
   new_ros_home
   log="$ROS_HOME/launch.log"
   roslaunch -p "$port" catamaran_sim simulation.launch lockstep:=true real_time_factor:=0 \
     duration:="$sim_seconds" autopilot:=true environment_file:="$breeze" nodelets:="$1" \
-    exchange_period:="$2" cpu_wake_latency_us:="${3:--1}" >"$log" 2>&1 &
+    exchange_period:="$2" cpu_wake_latency_us:="${3:--1}" command_delay:="${4:-false}" >"$log" 2>&1 &
   local launch=$!
   # Resident memory near the end of the run (the processes exit with it); the process ids are
   # looked up until all have started: six processes, or nodelet_suite and robot_state_publisher.
@@ -79,6 +80,10 @@ done
 [ "${LOCKSTEP:-1}" = 0 ] || for exchange in 0 0.05; do
   echo "== the same as processes, exchange_period $exchange s, with cpu_wake_latency_us:=0"
   for _ in $(seq "$runs"); do run_suite false "$exchange" 0; done
+done
+[ "${LOCKSTEP:-1}" = 0 ] || for exchange in 0 0.05; do
+  echo "== the same as processes, exchange_period $exchange s, with command_delay:=true"
+  for _ in $(seq "$runs"); do run_suite false "$exchange" -1 true; done
 done
 
 jitter_run() {  # $1 nodelets (true|false), $2 SCHED_FIFO priority of the dynamics node and the probe (0 = none)
