@@ -246,15 +246,11 @@ bool ActuatorNode::isCommandTick(const ros::Time& t) const {
 
 bool ActuatorNode::dueTick(const ros::Time& t, ros::Time* tick) const {
   if (command_period_ns_ <= 0) return false;
-  if (!command_delay_) {
-    *tick = t;
-    return isCommandTick(t);
-  }
-  // The first odometry waits for the cmd of its own stamp (taking it into force at the next),
-  // so that a lockstep start-up re-sends it until the autopilot has answered: every node of
-  // the loop is then connected before the run goes on.
+  // With the delay too, the first odometry waits for the cmd of its own stamp (taking it into
+  // force at the next), so that a lockstep start-up re-sends it until the autopilot has
+  // answered: every node of the loop is then connected before the run goes on.
   *tick = t;
-  if (!have_odom_) return isCommandTick(t);
+  if (!command_delay_ || !have_odom_) return isCommandTick(t);
   // Else the last tick before t, if no odometry after it has been processed yet.
   const int64_t ns = static_cast<int64_t>(t.toNSec());
   if (ns <= 0) return false;
