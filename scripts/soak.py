@@ -3,13 +3,16 @@
 lockstep as fast as possible with every node (dynamics, actuator, environment in a gusty
 breeze with waves, sensors, the example autopilot) and a bag recording (record:=true).
 Checks, and exits non-zero if one fails:
-  - resident memory: every process's VmRSS, sampled every 5 wall seconds, grows by at most
+  - resident memory: every process's VmRSS, sampled every wall second, grows by at most
     1 MB (1024 kB) after the first wall minute, by two measures: the mean over the last wall
     minute against the mean over the second, and the least-squares trend of every sample after
     the first minute (its slope times that span). Single samples are printed too, but not
     judged: the recorder's buffers (its queue, the open chunk, each file's chunk list) make a
     sample swing by up to 2 MB about the trend, so the difference of two samples measures when
-    they were taken more than growth;
+    they were taken more than growth (a minute's mean of 60 samples, not the 12 of one every
+    5 s: with the recorder's swing of up to 5.6 MB, 12 samples left the difference of two
+    means uncertain by about 0.7 MB, and one soak's means differed by 1.1 MB where its trend
+    rose by 0.76 MB);
   - the bag holds every message: per topic answered at each exchange (odom, accel,
     actuator_wrench, actuator_state, disturbance_wrench, current, wind, waves) exactly
     duration / exchange + 1 (wind and current one more: the environment node sends them one
@@ -50,17 +53,26 @@ def trend_growth(samples):
     return slope * (samples[-1][0] - samples[0][0])
 
 
-def rss_by_process():
-    out = {}
+def find_processes():
+    """name[pid] -> pid of every process of NAMES running (pgrep: a process each, so it is
+    called every 30 s, not at every sample)."""
+    found = {}
     for name in NAMES:
         r = subprocess.run(["pgrep", "-x", name], stdout=subprocess.PIPE, text=True)
         for pid in r.stdout.split():
-            try:
-                with open("/proc/%s/status" % pid) as f:
-                    kb = next(int(line.split()[1]) for line in f if line.startswith("VmRSS"))
-                out["%s[%s]" % (name, pid)] = kb
-            except (OSError, StopIteration):
-                pass
+            found["%s[%s]" % (name, pid)] = pid
+    return found
+
+
+def rss_by_process(processes):
+    """name[pid] -> VmRSS [kB] of each of `processes` still running (the others are dropped)."""
+    out = {}
+    for key, pid in list(processes.items()):
+        try:
+            with open("/proc/%s/status" % pid) as f:
+                out[key] = next(int(line.split()[1]) for line in f if line.startswith("VmRSS"))
+        except (OSError, StopIteration):
+            del processes[key]
     return out
 
 
@@ -96,10 +108,13 @@ def main():
     wall0 = time.monotonic()
     with open(log_path, "w") as log:
         launch = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
-        baseline, last, samples, history = None, {}, 0, []
+        baseline, last, samples, history, processes, looked = None, {}, 0, [], {}, -1e9
         while launch.poll() is None:
-            time.sleep(5.0)
-            now = rss_by_process()
+            time.sleep(1.0)
+            if time.monotonic() - looked >= 30.0:
+                processes.update(find_processes())
+                looked = time.monotonic()
+            now = rss_by_process(processes)
             if not now:
                 continue
             samples += 1
@@ -108,7 +123,7 @@ def main():
             # Each process's latest sample (a process gone, the run ending, keeps its last one).
             last.update(now)
             history.append((time.monotonic() - wall0, now))
-            if samples % 60 == 0:
+            if samples % 300 == 0:
                 print("soak: %.0f s wall, RSS kB %s" % (time.monotonic() - wall0, now), flush=True)
     wall = time.monotonic() - wall0
     text = open(log_path).read()
