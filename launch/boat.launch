@@ -61,7 +61,7 @@
        message (BENCHMARKS.md, issue 7). Paced runs keep the normal policy, for latency. -->
   <arg name="node_prefix" value="$(eval 'chrt --batch 0' if arg('batch_scheduling') else '')"/>
   <arg name="autopilot_prefix" default=""
-       doc="launch-prefix of autopilot_node (a debugger, or bash -c 'sleep 3; exec &quot;$0&quot; &quot;$@&quot;' to start it late)"/>
+       doc="launch-prefix of autopilot_node as a process (not with nodelets): a debugger, or bash -c 'sleep 3; exec &quot;$0&quot; &quot;$@&quot;' to start it late"/>
   <!-- With a longer exchange the state (odometry) comes at 1 / exchange_period: the sensors
        sample it at that rate at most. -->
   <arg name="exchanging" value="$(eval arg('lockstep') and float(arg('exchange_period')) > 0.0)"/>

@@ -27,7 +27,7 @@
   <arg name="record_split_mb" default="0" doc="with record:=true, a new bag file once the last holds this many MB, [0, 1048576]; 0: one file. As rosbag record --split: bag run.bag is written as run_0.bag, run_1.bag, ...; closing a file frees its chunk index, so the recorder's memory stays flat however long the run"/>
   <arg name="step" default="0.01" doc="integration step [s]"/>
   <arg name="autopilot_prefix" default=""
-       doc="launch-prefix of autopilot_node (a debugger, or bash -c 'sleep 3; exec &quot;$0&quot; &quot;$@&quot;' to start it late)"/>
+       doc="launch-prefix of autopilot_node as a process (not with nodelets): a debugger, or bash -c 'sleep 3; exec &quot;$0&quot; &quot;$@&quot;' to start it late"/>
   <arg name="command_delay" default="false"
        doc="lockstep with autopilot:=true: the autopilot's cmd of a tick takes effect at the first odometry after the tick, as in real time, instead of at the tick's own; the autopilot then answers beside the next exchange"/>
   <arg name="environment_ahead" default="true"
